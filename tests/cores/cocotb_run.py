@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from pathlib import Path
 
 from cocotb_tools.check_results import get_results
@@ -11,21 +11,29 @@ from cocotb_tools.runner import get_runner
 from robobench.cores import REPOSITORY, hdl_include_dirs, hdl_sources
 
 SIM_BUILD = REPOSITORY / "build" / "sim"
+BENCH_HDL = Path(__file__).parent / "hdl"  # test-side Verilog wrappers
 
 
 def run_cocotb(vlnv: str, toplevel: str, test_module: str, parameters: Mapping[str, object],
-               extra_env: Mapping[str, str] | None = None, testcase: str | None = None) -> None:
-    """Fail the calling pytest test if any cocotb test in ``test_module`` fails."""
+               extra_env: Mapping[str, str] | None = None, testcase: str | None = None,
+               extra_sources: Sequence[Path] = (), plusargs: Sequence[str] = ()) -> None:
+    """Fail the calling pytest test if any cocotb test in ``test_module`` fails. The bench sees each parameter
+    as the environment variable ``PARAM_<NAME>``; ``extra_sources`` (a test-side top level) go after the core's."""
     tag = "_".join(f"{name}{value}" for name, value in sorted(parameters.items())) or "default"
     build_dir = SIM_BUILD / toplevel / tag
     runner = get_runner("verilator")
-    runner.build(sources=hdl_sources(vlnv), includes=hdl_include_dirs(vlnv), hdl_toplevel=toplevel,
-                 parameters=dict(parameters),
-                 build_dir=build_dir, build_args=["-Wno-fatal"], timescale=("1ns", "1ps"))
-    results = runner.test(test_module=test_module, hdl_toplevel=toplevel, build_dir=build_dir,
-                          test_dir=Path(__file__).parent, parameters=dict(parameters),
-                          extra_env={"PYTHONPATH": str(Path(__file__).parents[1]), **(extra_env or {})},
-                          testcase=testcase)
+    runner.build(sources=[*hdl_sources(vlnv), *extra_sources], includes=hdl_include_dirs(vlnv),
+                 hdl_toplevel=toplevel, parameters=dict(parameters), build_dir=build_dir,
+                 build_args=["-Wno-fatal"], timescale=("1ns", "1ps"))
+    results_xml = build_dir / f"{test_module}.results.xml"
+    environment = {"PYTHONPATH": str(Path(__file__).parents[1]),
+                   **{f"PARAM_{name}": str(value) for name, value in parameters.items()}, **(extra_env or {})}
+    try:  # under pytest the runner exits on a failing test: say which module and where its results are
+        results = runner.test(test_module=test_module, hdl_toplevel=toplevel, build_dir=build_dir,
+                              test_dir=Path(__file__).parent, parameters=dict(parameters), extra_env=environment,
+                              testcase=testcase, results_xml=str(results_xml), plusargs=list(plusargs))
+    except SystemExit as exit_:
+        raise AssertionError(f"cocotb tests failed in {test_module} (exit {exit_.code}); see {results_xml}") from None
     total, failed = get_results(results)
     assert total > 0, f"no cocotb test ran from {test_module}"
     assert failed == 0, f"{failed} cocotb test(s) failed in {test_module}; see {results}"

@@ -1,0 +1,48 @@
+// mc33926_drive: one motor of an MC33926 H-bridge (as on Pololu's carrier: a direction input and a PWM
+// input) from a signed command.
+//
+// The command is in PWM clock counts: |cmd| cycles high of every PERIOD = CLK_HZ / PWM_HZ, so +-PERIOD is
+// full speed (larger magnitudes saturate there) and 0 is stopped (PWM low). dir is 1 for cmd >= 0
+// ("forward"); which way that turns the wheel is wiring. The MC33926 takes PWM up to 20 kHz, hence PWM_HZ.
+// The command is registered and the pwm core samples its duty once per period, so the output never has
+// a runt pulse; dir follows the command one clock after it changes.
+//
+// Parameters: CLK_HZ (frequency of clk), PWM_HZ (PWM frequency), WIDTH (bits of the signed command).
+// Reset (synchronous): PWM low, dir 1, duty 0.
+`default_nettype none
+
+module mc33926_drive #(
+    parameter integer CLK_HZ = 12_000_000,
+    parameter integer PWM_HZ = 20_000,
+    parameter integer WIDTH  = 16,
+    localparam integer PERIOD = CLK_HZ / PWM_HZ,
+    localparam integer PWMW   = $clog2(PERIOD + 1)
+) (
+    input  wire                    clk,
+    input  wire                    rst,
+    input  wire signed [WIDTH-1:0] cmd,
+    output reg                     dir,
+    output wire                    pwm_out
+);
+
+    localparam integer MW = (WIDTH + 1 > PWMW) ? WIDTH + 1 : PWMW;  // holds |cmd| and PERIOD
+    localparam [MW-1:0] FULL = PERIOD[MW-1:0];
+
+    wire [MW-1:0] magnitude = cmd[WIDTH-1] ? -{{(MW - WIDTH){1'b1}}, cmd} : {{(MW - WIDTH){1'b0}}, cmd};
+    reg  [PWMW-1:0] duty;
+
+    always @(posedge clk) begin
+        if (rst) begin
+            dir  <= 1'b1;
+            duty <= {PWMW{1'b0}};
+        end else begin
+            dir  <= !cmd[WIDTH-1];
+            duty <= (magnitude > FULL) ? FULL[PWMW-1:0] : magnitude[PWMW-1:0];
+        end
+    end
+
+    pwm #(.WIDTH(PWMW), .PERIOD(PERIOD)) modulator (.clk(clk), .rst(rst), .duty(duty), .pwm_out(pwm_out));
+
+endmodule
+
+`default_nettype wire

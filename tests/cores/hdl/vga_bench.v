@@ -1,0 +1,68 @@
+// vga_bench: the vga core reading real frame buffers (the library's frame_buffer, written by the test through
+// their write ports), with every pixel clock's output appended to a text file while `record` is high, so a
+// test can rebuild whole frames from the pins. Test-side only.
+`default_nettype none
+
+module vga_bench #(
+    parameter integer NCAM       = 3,
+    parameter integer WIDTH      = 160,
+    parameter integer HEIGHT     = 120,
+    parameter integer ZOOM_SHIFT = 0,
+    parameter integer BPC        = 4,
+    localparam integer AW = $clog2(WIDTH * HEIGHT)
+) (
+    input  wire               clk,
+    input  wire               rst,
+    input  wire [NCAM-1:0]    filtered,
+    input  wire [3*NCAM-1:0]  color,
+    input  wire [8*NCAM-1:0]  centroid,
+    input  wire [3*NCAM-1:0]  proximity,
+    input  wire               wr_en,
+    input  wire [1:0]         wr_cam,
+    input  wire [AW-1:0]      wr_addr,
+    input  wire [11:0]        wr_data,
+    input  wire               record,
+    output wire [BPC-1:0]     vga_r,
+    output wire [BPC-1:0]     vga_g,
+    output wire [BPC-1:0]     vga_b,
+    output wire               hsync,
+    output wire               vsync,
+    output wire               active
+);
+
+    wire [AW-1:0]      rd_addr;
+    wire [12*NCAM-1:0] rd_data;
+
+    genvar k;
+    generate
+        for (k = 0; k < NCAM; k = k + 1) begin : camera
+            frame_buffer #(.WIDTH(WIDTH), .HEIGHT(HEIGHT), .BITS(12)) buffer (
+                .wr_clk(clk), .wr_en(wr_en && wr_cam == k), .wr_addr(wr_addr), .wr_data(wr_data),
+                .rd_clk(clk), .rd_addr(rd_addr), .rd_data(rd_data[12*k +: 12])
+            );
+        end
+    endgenerate
+
+    vga #(.NCAM(NCAM), .WIDTH(WIDTH), .HEIGHT(HEIGHT), .ZOOM_SHIFT(ZOOM_SHIFT), .BPC(BPC)) display (
+        .clk(clk), .rst(rst), .filtered(filtered), .color(color), .centroid(centroid), .proximity(proximity),
+        .rd_addr(rd_addr), .rd_data(rd_data), .vga_r(vga_r), .vga_g(vga_g), .vga_b(vga_b),
+        .hsync(hsync), .vsync(vsync), .active(active)
+    );
+
+    integer dump;
+    reg [8*256-1:0] dump_name;
+    reg recording;
+    initial begin
+        if (!$value$plusargs("vga_dump=%s", dump_name)) dump_name = "vga_dump.txt";
+        dump = $fopen(dump_name, "w");
+        recording = 1'b0;
+    end
+    always @(posedge clk) begin
+        recording <= record;
+        if (record) $fwrite(dump, "%b %b %0d %0d %0d %b\n", hsync, vsync, vga_r, vga_g, vga_b, active);
+        else if (recording) $fflush(dump);
+    end
+
+endmodule
+
+`default_nettype wire
