@@ -10,6 +10,7 @@ import random
 import cocotb
 from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, FallingEdge, ReadOnly, RisingEdge, Timer
+from serial_line import send_byte
 
 from models.control import pd_law
 from models.imu_serial import balancing_trace
@@ -27,14 +28,6 @@ BYTE_NS = 10 * BIT_NS
 
 async def clock(dut) -> None:
     cocotb.start_soon(Clock(dut.clk, 2 * round(1e12 / CLK_HZ / 2), unit="ps").start())
-
-
-async def send_byte(rx, byte: int, rate_error: float, stop: int = 1) -> None:
-    bit = round(BIT_NS * (1 + rate_error))
-    for level in [0, *((byte >> k) & 1 for k in range(8)), stop]:
-        rx.value = level
-        await Timer(bit, unit="ns")
-    rx.value = 1
 
 
 async def idle(rx, byte_times: float, glitch: bool = False) -> None:
@@ -69,7 +62,7 @@ async def angle_stream_with_damage(dut) -> None:
     rng = random.Random(21)
     trace = balancing_trace(240, seed=3)
     trace[:3] = [(0, 0), (255, 100), (100, 100)]  # the extremes, and an integer byte that looks decimal
-    await send_byte(dut.rx, 45, 0.0)  # the tail of a sample cut by reset: needs a silence first, taken as nothing
+    await send_byte(dut.rx, 45, BAUD)  # the tail of a sample cut by reset: needs a silence first, taken as nothing
     expected = []
     for k, (integer, decimal) in enumerate(trace):
         rate_error = (-0.02, 0.0, 0.02)[k % 3]
@@ -77,12 +70,13 @@ async def angle_stream_with_damage(dut) -> None:
         damage = rng.choice(["none"] * 6 + ["lost integer", "lost decimal", "bad stop", "decimal over 100",
                                             "extra byte"]) if k > 3 else "none"
         if damage != "lost integer":
-            await send_byte(dut.rx, integer, rate_error, stop=0 if damage == "bad stop" else 1)
+            await send_byte(dut.rx, integer, BAUD, rate_error, stop=0 if damage == "bad stop" else 1)
         await idle(dut.rx, rng.choice([0, 0, 0.5, 1.0]))  # within a sample: back to back or nearly
         if damage != "lost decimal":
-            await send_byte(dut.rx, rng.randrange(101, 256) if damage == "decimal over 100" else decimal, rate_error)
+            second = rng.randrange(101, 256) if damage == "decimal over 100" else decimal
+            await send_byte(dut.rx, second, BAUD, rate_error)
         if damage == "extra byte":
-            await send_byte(dut.rx, rng.randrange(101), rate_error)
+            await send_byte(dut.rx, rng.randrange(101), BAUD, rate_error)
         if damage in ("none", "extra byte"):
             expected.append((integer, decimal))
     await idle(dut.rx, 4)

@@ -7,12 +7,11 @@ from __future__ import annotations
 import os
 import random
 from dataclasses import dataclass, field
-from itertools import pairwise
 
 import cocotb
 from cocotb.clock import Clock
-from cocotb.triggers import ClockCycles, Edge, FallingEdge, First, ReadOnly, RisingEdge
-from cocotb.utils import get_sim_time
+from cocotb.triggers import ClockCycles, FallingEdge, ReadOnly, RisingEdge
+from spi_monitor import decode_frames, mosi_stable
 
 from models import gopigo3_driver as driver
 
@@ -86,47 +85,6 @@ def random_value(rng: random.Random, index: int) -> tuple[int, ...]:
     return tuple(rng.randrange(256) for _ in range(4))
 
 
-async def slave(dut, link: Link) -> None:
-    """Decode frames; check mode 0, the SCK rate and the guard times on the way."""
-    ns = 1e9
-    half_ns = ns / (2 * SCK_HZ) - 1e-3
-    guard_ns = GUARD_US * 1000 - 1e-3
-    last_cs_rise = -1e18
-    while True:
-        await FallingEdge(dut.cs_n)
-        start = get_sim_time("ns")
-        assert start - last_cs_rise >= guard_ns, "chip select high for less than the guard time"
-        assert int(dut.sck.value) == 0, "SCK must idle low when chip select falls (mode 0)"
-        snapshot = list(link.values)
-        bits: list[int] = []
-        edges: list[float] = []
-        while True:
-            await First(RisingEdge(dut.sck), FallingEdge(dut.sck), RisingEdge(dut.cs_n))
-            now = get_sim_time("ns")
-            if int(dut.cs_n.value) == 1:
-                break
-            if int(dut.sck.value) == 1:
-                bits.append(int(dut.mosi.value))
-            edges.append(now)
-        last_cs_rise = get_sim_time("ns")
-        if int(dut.rst.value) == 1:  # a reset cut the frame short
-            link.cut_frames += 1
-            continue
-        assert edges and edges[0] - start >= guard_ns, "first SCK edge too soon after chip select"
-        assert last_cs_rise - edges[-1] >= guard_ns, "chip select rose too soon after the last SCK edge"
-        assert all(b - a >= half_ns for a, b in pairwise(edges)), "SCK faster than SCK_HZ"
-        assert len(bits) % 8 == 0, f"{len(bits)} bits in a frame"
-        frame = [int("".join(map(str, bits[k:k + 8])), 2) for k in range(0, len(bits), 8)]  # MSB first
-        link.frames.append((frame, snapshot))
-
-
-async def mosi_stable(dut) -> None:
-    """MOSI may change only while SCK is low, so the board samples a settled bit on the rising edge."""
-    while True:
-        await Edge(dut.mosi)
-        assert int(dut.sck.value) == 0, "MOSI changed while SCK was high"
-
-
 async def start(dut, rng: random.Random) -> Link:
     cocotb.start_soon(Clock(dut.clk, CLOCK_PS, unit="ps").start())
     link = Link(dut, values=[(0,)] * 6)
@@ -137,8 +95,20 @@ async def start(dut, rng: random.Random) -> Link:
     await ClockCycles(dut.clk, 3)
     await FallingEdge(dut.clk)
     dut.rst.value = 0
-    cocotb.start_soon(slave(dut, link))
-    cocotb.start_soon(mosi_stable(dut))
+    at_start: list[list[tuple[int, ...]]] = [[]]
+
+    def on_frame(frame: list[int]) -> None:
+        if frame:
+            link.frames.append((frame, at_start[0]))
+        else:
+            link.cut_frames += 1
+
+    def on_start() -> None:  # the inputs as they were when the frame began
+        at_start[0] = list(link.values)
+
+    cocotb.start_soon(decode_frames(dut.sck, dut.mosi, dut.cs_n, SCK_HZ, GUARD_US, on_frame,
+                                    in_reset=lambda: int(dut.rst.value) == 1, on_start=on_start))
+    cocotb.start_soon(mosi_stable(dut.sck, dut.mosi))
     return link
 
 

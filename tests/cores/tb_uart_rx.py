@@ -9,17 +9,10 @@ import random
 import cocotb
 from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, ReadOnly, RisingEdge, Timer
+from serial_line import send_byte
 
 CLK_HZ, BAUD = int(os.environ["UART_CLK_HZ"]), int(os.environ["UART_BAUD"])
 BIT_NS = 1e9 / BAUD
-
-
-async def send(rx, byte: int, rate_error: float = 0.0, stop: int = 1) -> None:
-    bit = BIT_NS * (1 + rate_error)
-    for level in [0, *((byte >> k) & 1 for k in range(8)), stop]:
-        rx.value = level
-        await Timer(round(bit), unit="ns")
-    rx.value = 1
 
 
 async def start(dut) -> list[tuple[str, int]]:
@@ -50,7 +43,7 @@ async def bytes_at_rate_error(dut) -> None:
         for _ in range(40):
             byte = rng.randrange(256)
             sent.append(byte)
-            await send(dut.rx, byte, rate_error)
+            await send_byte(dut.rx, byte, BAUD, rate_error)
             gap = rng.choice([0, 0.2, 1, 3])  # back to back, or a gap
             if gap:
                 await Timer(round(BIT_NS * gap), unit="ns")
@@ -67,13 +60,13 @@ async def glitches_and_framing_errors(dut) -> None:
         dut.rx.value = 1
         await Timer(round(2 * BIT_NS), unit="ns")
     assert seen == []
-    await send(dut.rx, 0x5A, stop=0)  # a low stop bit
+    await send_byte(dut.rx, 0x5A, BAUD, stop=0)  # a low stop bit
     await Timer(round(2 * BIT_NS), unit="ns")
-    await send(dut.rx, 0xA5)
+    await send_byte(dut.rx, 0xA5, BAUD)
     await Timer(round(2 * BIT_NS), unit="ns")
     assert seen == [("error", 0), ("byte", 0xA5)]
     dut.rst.value = 1  # reset in the middle of a byte: nothing comes out of it
-    await send(dut.rx, 0x33)
+    await send_byte(dut.rx, 0x33, BAUD)
     dut.rst.value = 0
     await Timer(round(2 * BIT_NS), unit="ns")
     assert seen == [("error", 0), ("byte", 0xA5)] and int(dut.valid.value) == 0

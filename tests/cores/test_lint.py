@@ -26,6 +26,6 @@ def test_every_hdl_core_has_synthesis_targets() -> None:
 
     built = {(entry.core, entry.target) for entry in open_flow_matrix()}
     for core in LINTED:
-        if core.split(":")[1] == "demo":
+        if core.split(":")[1] in ("demo", "apps"):  # designs for boards: their board targets are the builds
             continue
         assert {(core, "synth_ecp5"), (core, "synth_ice40")} <= built, core

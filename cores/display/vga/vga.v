@@ -125,6 +125,7 @@ module vga #(
     wire [7:0]  cam_centroid = centroid[8*camera2 +: 8];
     wire [2:0]  cam_prox     = proximity[3*camera2 +: 3];
     wire        passes;
+    wire [3:0]  filtered_by_camera = {{(4 - NCAM){1'b0}}, filtered};  // indexable by the 2-bit camera number
     pixel_pass #(.HIGH(HIGH), .LOW(LOW)) rule (.rgb(pixel), .color(pixel_color), .pass(passes));
 
     // Cell of x2 in the centroid row and whether x2 is inside the proximity bar: no divider, comparisons.
@@ -140,7 +141,7 @@ module vga #(
     reg [11:0] rgb;
     always @* begin
         case (area2)
-            IMAGE:     rgb = (filtered[camera2] && !passes) ? 12'h000 : pixel;
+            IMAGE:     rgb = (filtered_by_camera[camera2] && !passes) ? 12'h000 : pixel;
             CENTROID:  rgb = cam_centroid[bin_of_x] ? 12'hfff : 12'h000;
             PROXIMITY: rgb = in_bar ? 12'h0f0 : 12'h000;
             default:   rgb = 12'h000;

@@ -1,0 +1,224 @@
+// follower: the camera-guided robots of ALGORITHMS.md part A, board-neutral: OV7670 camera lines, color
+// detection, the motor law and the GoPiGo3 SPI link, an optional rear camera on a pan servo, and the VGA
+// debug screen.
+//
+//   FRONT = 1  follower_1cam: one fixed camera drives the motors.
+//   FRONT = 2  follower_2cam: two fixed cameras side by side, merged (detect_merge2) into one detection.
+//   REAR  = 1  tracker_3cam: plus a rear camera on the pan servo, following a second color (servo_pan).
+// Camera k's pins are slice k of the cam_* buses; the rear camera is the last. All cameras share XCLK and
+// the SCCB bus: they have the same SCCB address and the same register table, so one write configures all.
+// The system clock (sys_clock, from the board files: a PLL where the board needs one) is the 25 MHz VGA pixel
+// clock; each camera's pclk is its own domain (camera_line). Everything resets from the PLL lock.
+//
+// Controls (active-high buttons): btn[COLOR_BUTTON] steps the front color (red, green, blue, yellow, cyan,
+// magenta, white), btn[VIEW_BUTTON] toggles the filtered view; sampled every 10 ms (BUTTON_HZ), which
+// debounces. LEDs: 2:0 the front proximity, 3 an object is seen, 4 the cameras are configured, 7:5 the front
+// color. The GoPiGo3's eyes show the front color too (set_led on both eyes).
+//
+// Parameters: CLK_IN_HZ (board clock), CLK_HZ (system clock made from it), SRC_WIDTH, SRC_HEIGHT, SCALE,
+// FORMAT (camera_line), FRONT_COLOR, REAR_COLOR, K_MAGN, K_STEER, LIMIT, HOLD_FRAMES (motor_ctrl), K_PAN,
+// SERVO_DIRECTION, SEARCH_US (servo_pan), SCK_HZ (gopigo3_spi), DISPLAY (0: no VGA), BPC, ZOOM_SHIFT (vga),
+// BUTTONS (width of btn), COLOR_BUTTON, VIEW_BUTTON, BUTTON_HZ, POWERUP_CYCLES (before the camera is configured).
+`default_nettype none
+
+module follower #(
+    parameter integer FRONT           = 1,
+    parameter integer REAR            = 0,
+    parameter integer CLK_IN_HZ       = 25_000_000,
+    parameter integer CLK_HZ          = 25_000_000,
+    parameter integer SRC_WIDTH       = 640,
+    parameter integer SRC_HEIGHT      = 480,
+    parameter integer SCALE           = 2,
+    parameter integer FORMAT          = 1,
+    parameter [2:0]   FRONT_COLOR     = 3'b100,
+    parameter [2:0]   REAR_COLOR      = 3'b010,
+    parameter integer K_MAGN          = 100,
+    parameter integer K_STEER         = 25,
+    parameter integer LIMIT           = 1000,
+    parameter integer HOLD_FRAMES     = 63,
+    parameter integer K_PAN           = 8,
+    parameter integer SERVO_DIRECTION = 1,
+    parameter integer SEARCH_US       = 0,
+    parameter integer SCK_HZ          = 500_000,
+    parameter integer DISPLAY         = 1,
+    parameter integer BPC             = 4,
+    parameter integer ZOOM_SHIFT      = 0,
+    parameter integer BUTTONS         = 2,
+    parameter integer COLOR_BUTTON    = 0,
+    parameter integer VIEW_BUTTON     = 1,
+    parameter integer BUTTON_HZ       = 100,
+    parameter integer POWERUP_CYCLES  = CLK_HZ / 1000,
+    localparam integer NCAM = FRONT + REAR
+) (
+    input  wire              clk,
+    input  wire [BUTTONS-1:0] btn,
+    output wire [7:0]        led,
+    input  wire [NCAM-1:0]   cam_pclk,
+    input  wire [NCAM-1:0]   cam_vsync,
+    input  wire [NCAM-1:0]   cam_href,
+    input  wire [8*NCAM-1:0] cam_d,
+    output wire              cam_xclk,
+    output wire              cam_sioc,
+    inout  wire              cam_siod,
+    output wire              spi_sck,
+    output wire              spi_mosi,
+    output wire              spi_cs_n,
+    output wire [BPC-1:0]    vga_r,
+    output wire [BPC-1:0]    vga_g,
+    output wire [BPC-1:0]    vga_b,
+    output wire              vga_hs,
+    output wire              vga_vs
+);
+
+    localparam integer WIDTH  = SRC_WIDTH / SCALE;
+    localparam integer HEIGHT = SRC_HEIGHT / SCALE;
+    localparam integer AW     = $clog2(WIDTH * HEIGHT);
+    localparam integer CW     = $clog2(WIDTH * HEIGHT + 1);
+    localparam integer BW     = $clog2(((WIDTH + 7) / 8) * HEIGHT + 1);
+
+    // Clocks and resets: the system domain waits for the PLL; each camera domain gets a synchronized copy.
+    wire sys_clk, locked;
+    sys_clock #(.IN_HZ(CLK_IN_HZ), .OUT_HZ(CLK_HZ)) clocks (.clk_in(clk), .clk_sys(sys_clk), .locked(locked));
+    reg [3:0] reset_shift;
+    initial reset_shift = 4'hf;  // the FPGA starts in reset, before the PLL is even locked
+    always @(posedge sys_clk) reset_shift <= {reset_shift[2:0], !locked};
+    wire rst = reset_shift[3];
+    assign cam_xclk = sys_clk;
+
+    // Buttons: sampled at BUTTON_HZ, a press is a low-to-high step between two samples.
+    localparam integer TICK = CLK_HZ / BUTTON_HZ;
+    localparam integer TW   = $clog2(TICK + 1);
+    reg [TW-1:0] tick_count;
+    reg [1:0]    btn_meta, btn_now, btn_last;
+    reg [2:0]    front_color;
+    reg          filtered;
+    always @(posedge sys_clk) begin
+        if (rst) begin
+            tick_count  <= {TW{1'b0}};
+            btn_meta    <= 2'b00;
+            btn_now     <= 2'b00;
+            btn_last    <= 2'b00;
+            front_color <= FRONT_COLOR;
+            filtered    <= 1'b0;
+        end else begin
+            btn_meta <= {btn[VIEW_BUTTON], btn[COLOR_BUTTON]};
+            tick_count <= (tick_count == TICK[TW-1:0] - 1'b1) ? {TW{1'b0}} : tick_count + 1'b1;
+            if (tick_count == {TW{1'b0}}) begin
+                btn_now  <= btn_meta;
+                btn_last <= btn_now;
+                if (btn_now[0] && !btn_last[0]) front_color <= (front_color == 3'b111) ? 3'b001 : front_color + 3'd1;
+                if (btn_now[1] && !btn_last[1]) filtered <= !filtered;
+            end
+        end
+    end
+
+    // Camera configuration, one bus for all.
+    wire configured, sioc_low, siod_low;
+    ov7670_config #(.CLK_HZ(CLK_HZ), .POWERUP_CYCLES(POWERUP_CYCLES)) config_all (
+        .clk(sys_clk), .rst(rst), .done(configured), .sioc_low(sioc_low), .siod_low(siod_low)
+    );
+    assign cam_sioc = !sioc_low;  // SIOC is driven by the master alone (no clock stretching on SCCB)
+    assign cam_siod = siod_low ? 1'b0 : 1'bz;
+
+    // Camera lines.
+    wire [AW-1:0]      rd_addr;
+    wire [12*NCAM-1:0] rd_data;
+    wire [NCAM-1:0]    result_valid;
+    wire [3*NCAM-1:0]  proximity;
+    wire [8*NCAM-1:0]  centroid;
+    wire [8*BW*NCAM-1:0] histogram;
+    wire [8*BW*NCAM-1:0] unused_histogram = histogram;  // only the two-camera merge reads histograms
+    wire [3*NCAM-1:0]  colors;
+
+    genvar k;
+    generate
+        for (k = 0; k < NCAM; k = k + 1) begin : camera
+            reg [1:0] pclk_reset;
+            initial pclk_reset = 2'b11;
+            always @(posedge cam_pclk[k]) pclk_reset <= {pclk_reset[0], rst};
+            assign colors[3*k +: 3] = (REAR != 0 && k == NCAM - 1) ? REAR_COLOR : front_color;
+            wire [CW-1:0] unused_count;
+            camera_line #(
+                .FORMAT(FORMAT), .SRC_WIDTH(SRC_WIDTH), .SRC_HEIGHT(SRC_HEIGHT), .SCALE(SCALE)
+            ) line (
+                .pclk(cam_pclk[k]), .pclk_rst(pclk_reset[1]), .vsync(cam_vsync[k]), .href(cam_href[k]),
+                .d(cam_d[8*k +: 8]), .sys_clk(sys_clk), .sys_rst(rst), .color(colors[3*k +: 3]),
+                .rd_addr(rd_addr), .rd_data(rd_data[12*k +: 12]), .result_valid(result_valid[k]),
+                .count(unused_count), .proximity(proximity[3*k +: 3]), .centroid(centroid[8*k +: 8]),
+                .histogram(histogram[8*BW*k +: 8*BW])
+            );
+        end
+    endgenerate
+
+    // The front detection: one camera's, or two merged.
+    wire       front_valid;
+    wire [2:0] front_proximity;
+    wire [7:0] front_centroid;
+    generate
+        if (FRONT == 2) begin : merged
+            wire [CW:0] unused_count;
+            wire        unused_timed_out;
+            detect_merge2 #(.WIDTH(WIDTH), .HEIGHT(HEIGHT), .TIMEOUT_CYCLES(CLK_HZ / 10)) merge (
+                .clk(sys_clk), .rst(rst), .left_valid(result_valid[0]), .left_histogram(histogram[0 +: 8*BW]),
+                .right_valid(result_valid[1]), .right_histogram(histogram[8*BW +: 8*BW]),
+                .result_valid(front_valid), .count(unused_count), .proximity(front_proximity),
+                .centroid(front_centroid), .timed_out(unused_timed_out)
+            );
+        end else begin : single
+            assign front_valid     = result_valid[0];
+            assign front_proximity = proximity[2:0];
+            assign front_centroid  = centroid[7:0];
+        end
+    endgenerate
+
+    // Motors, servo, GoPiGo3.
+    wire signed [15:0] v_left, v_right;
+    wire               unused_speed_valid;
+    motor_ctrl #(.K_MAGN(K_MAGN), .K_STEER(K_STEER), .LIMIT(LIMIT), .HOLD_FRAMES(HOLD_FRAMES)) motors (
+        .clk(sys_clk), .rst(rst), .result_valid(front_valid), .proximity(front_proximity),
+        .centroid(front_centroid), .v_left(v_left), .v_right(v_right), .speed_valid(unused_speed_valid)
+    );
+
+    wire [15:0] servo_us;
+    generate
+        if (REAR != 0) begin : turret
+            wire unused_servo_valid;
+            servo_pan #(.K_PAN(K_PAN), .DIRECTION(SERVO_DIRECTION), .SEARCH_US(SEARCH_US)) pan (
+                .clk(sys_clk), .rst(rst), .result_valid(result_valid[NCAM-1]), .centroid(centroid[8*NCAM-8 +: 8]),
+                .servo_us(servo_us), .servo_valid(unused_servo_valid)
+            );
+        end else begin : no_turret
+            assign servo_us = 16'd1500;
+        end
+    endgenerate
+
+    localparam [5:0] SLOTS = {1'b1, REAR != 0, 2'b00, 2'b11};  // LED, servo, (no powers), both speeds
+    wire unused_spi_busy;
+    gopigo3_spi #(.CLK_HZ(CLK_HZ), .SCK_HZ(SCK_HZ), .ENABLE(SLOTS)) gopigo3 (
+        .clk(sys_clk), .rst(rst), .dps_left(v_left), .dps_right(v_right), .pwm_left(8'd0), .pwm_right(8'd0),
+        .servo_us(servo_us), .led(8'h03), .led_red({8{front_color[2]}}), .led_green({8{front_color[1]}}),
+        .led_blue({8{front_color[0]}}), .sck(spi_sck), .mosi(spi_mosi), .cs_n(spi_cs_n), .busy(unused_spi_busy)
+    );
+
+    // Debug screen.
+    generate
+        if (DISPLAY != 0) begin : screen
+            wire unused_active;
+            vga #(.NCAM(NCAM), .WIDTH(WIDTH), .HEIGHT(HEIGHT), .ZOOM_SHIFT(ZOOM_SHIFT), .BPC(BPC)) display (
+                .clk(sys_clk), .rst(rst), .filtered({NCAM{filtered}}), .color(colors), .centroid(centroid),
+                .proximity(proximity), .rd_addr(rd_addr), .rd_data(rd_data), .vga_r(vga_r), .vga_g(vga_g),
+                .vga_b(vga_b), .hsync(vga_hs), .vsync(vga_vs), .active(unused_active)
+            );
+        end else begin : no_screen
+            assign rd_addr = {AW{1'b0}};
+            assign {vga_r, vga_g, vga_b} = {3 * BPC{1'b0}};
+            assign {vga_hs, vga_vs} = 2'b11;
+            wire [12*NCAM-1:0] unused_rd_data = rd_data;
+        end
+    endgenerate
+
+    assign led = {front_color, configured, front_proximity != 3'd0, front_proximity};
+
+endmodule
+
+`default_nettype wire

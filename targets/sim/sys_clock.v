@@ -1,0 +1,25 @@
+// sys_clock (simulation and lint): the system clock is the board clock, locked from the start.
+// The boards' versions (targets/<board>/sys_clock.v) make OUT_HZ from IN_HZ with their PLLs.
+`default_nettype none
+
+module sys_clock #(
+    parameter integer IN_HZ  = 25_000_000,
+    parameter integer OUT_HZ = 25_000_000
+) (
+    input  wire clk_in,
+    output wire clk_sys,
+    output wire locked
+);
+
+    generate
+        if (IN_HZ != OUT_HZ) begin : no_pll
+            initial $fatal(1, "sys_clock: simulation has no PLL, so IN_HZ must equal OUT_HZ");
+        end
+    endgenerate
+
+    assign clk_sys = clk_in;
+    assign locked  = 1'b1;
+
+endmodule
+
+`default_nettype wire

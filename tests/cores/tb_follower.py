@@ -1,0 +1,104 @@
+"""Smoke test of the follower apps' top level (through tests/cores/hdl/follower_bench.v): camera models play
+scenes, a test-side GoPiGo3 SPI decoder reads the wheel and servo commands, and they must do what a robot should:
+ball to the right, the left wheel faster; to the left, the reverse; no ball, both stopped; ball close, backwards;
+the rear camera's ball to the right turns the servo that way."""
+
+from __future__ import annotations
+
+import os
+
+import cocotb
+import numpy as np
+from cocotb.clock import Clock
+from cocotb.triggers import ClockCycles, Combine
+from spi_monitor import decode_frames
+
+from models import ov7670
+from models.scenes import _paint_disc
+
+FRONT, REAR, SRC_W, SRC_H, SCALE, SCK_HZ = (int(os.environ[f"PARAM_{n}"]) for n in
+                                            ("FRONT", "REAR", "SRC_WIDTH", "SRC_HEIGHT", "SCALE", "SCK_HZ"))
+RED, GREEN = (230, 30, 20), (25, 220, 30)  # the default front and rear colors
+
+
+def picture(ball: tuple[float, float, float] | None, rgb: tuple[int, int, int] = RED) -> np.ndarray:
+    """A grey room with one ball at (x, y) of radius r, in fractions of the frame width."""
+    image = np.full((SRC_H, SRC_W, 3), 120, dtype=np.uint8)
+    if ball is not None:
+        x, y, r = ball
+        _paint_disc(image, x * SRC_W, y * SRC_H, r * SRC_W, np.array(rgb, dtype=np.uint8))
+    return image
+
+
+class Robot:
+    def __init__(self, dut) -> None:
+        self.dut = dut
+        cocotb.start_soon(Clock(dut.clk, 40, unit="ns").start())
+        self.cameras = [ov7670.Ov7670(getattr(dut, f"cam{k}_pclk"), getattr(dut, f"cam{k}_vsync"),
+                                      getattr(dut, f"cam{k}_href"), getattr(dut, f"cam{k}_d"), ov7670.RGB444,
+                                      ov7670.Timing.small(), period_ns=40 + 2 * k)
+                        for k in range(FRONT + REAR)]
+        for k in range(FRONT + REAR, 3):
+            getattr(dut, f"cam{k}_pclk").value = 0
+        dut.btn.value = 0
+        self.commands: dict[tuple[int, int], int] = {}  # (message type, port) -> last value sent
+        cocotb.start_soon(decode_frames(dut.spi_sck, dut.spi_mosi, dut.spi_cs_n, SCK_HZ, 10, self.on_frame))
+
+    def on_frame(self, frame: list[int]) -> None:
+        assert frame[0] == 8, "GoPiGo3 address"
+        if frame[1] in (14, 9):  # SET_MOTOR_DPS (2 * dps), SET_SERVO (us), 16-bit big-endian
+            value = frame[3] << 8 | frame[4]
+            value = value - (1 << 16) if value >> 15 else value
+            self.commands[(frame[1], frame[2])] = value // 2 if frame[1] == 14 else value
+
+    @property
+    def wheels(self) -> tuple[int, int]:
+        return self.commands.get((14, 1), 0), self.commands.get((14, 2), 0)
+
+    async def show(self, front: list[np.ndarray], rear: np.ndarray | None = None, frames: int = 3) -> None:
+        """Every camera plays its picture for a few frames, then the link has time to send what changed."""
+        pictures = front + ([picture(None) if rear is None else rear] if REAR else [])
+        for _ in range(frames):
+            await Combine(*(cocotb.start_soon(camera.frame(image)) for camera, image in zip(self.cameras, pictures,
+                                                                                               strict=True)))
+        await ClockCycles(self.dut.clk, 25 * 600)  # 600 us: a few messages at SCK_HZ
+
+
+def front_view(ball: tuple[float, float, float] | None) -> list[np.ndarray]:
+    """The front cameras' pictures of one ball: x is across the whole front view (two cameras side by side, no
+    overlap, split at x = 0.5), y and the radius are in each camera's own frame (the same lens on each)."""
+    if FRONT == 1 or ball is None:
+        return [picture(ball) for _ in range(FRONT)]
+    x, y, r = ball
+    return [picture((2 * x - side, y, r)) for side in (0, 1)]
+
+
+@cocotb.test()
+async def follows_the_ball(dut) -> None:
+    robot = Robot(dut)
+    await robot.show(front_view(None))
+    assert robot.wheels == (0, 0), "no ball: stand still"
+    await robot.show(front_view((0.85, 0.5, 0.08)))
+    left, right = robot.wheels
+    assert left > right > 0, f"ball far to the right: turn right going forward, got {robot.wheels}"
+    await robot.show(front_view((0.15, 0.5, 0.08)))
+    left, right = robot.wheels
+    assert right > left > 0, f"ball far to the left: turn left going forward, got {robot.wheels}"
+    await robot.show(front_view((0.5, 0.5, 0.45)))
+    left, right = robot.wheels
+    assert left < 0 and right < 0, f"ball close: back off, got {robot.wheels}"
+    await robot.show(front_view(None))
+    assert robot.wheels == (0, 0), "ball gone: stop"
+
+
+@cocotb.test(skip=REAR == 0)
+async def turret_turns_toward_the_rear_ball(dut) -> None:
+    robot = Robot(dut)
+    await robot.show(front_view(None), picture(None))
+    # centred: sent once at power-up and unchanged since (the cocotb tests share one power-up)
+    assert robot.commands.get((9, 1), 1500) == 1500, "servo centred while the rear sees nothing"
+    await robot.show(front_view(None), picture((0.9, 0.5, 0.1), GREEN), frames=4)
+    turned = robot.commands[(9, 1)]
+    assert turned > 1500, f"rear ball on the right: the servo turns right, got {turned} us"
+    await robot.show(front_view(None), picture((0.1, 0.5, 0.1), GREEN), frames=6)
+    assert robot.commands[(9, 1)] < turned, "and back toward the left"
