@@ -5,6 +5,7 @@
                               add the results to the store, regenerate cores/README.md
     robobench parse PATH...   read tool reports (any vendor) into records: a table, or --json lines
     robobench import PATH...  add reports from another machine to the store under a design and toolchain name
+    robobench goals           the apps' quality goals against reports/results.csv, written to reports/goals.md
 """
 
 from __future__ import annotations
@@ -24,6 +25,7 @@ from robobench.build import load_spec, run_build
 from robobench.cores import REPOSITORY
 from robobench.errors import ParseError, RobobenchError
 from robobench.fileio import write_atomically
+from robobench.goals import write_goals
 from robobench.matrix import open_flow_matrix
 from robobench.parsers.common import with_device
 from robobench.parsers.detect import parse_file, report_files
@@ -66,8 +68,18 @@ def command_run(args: argparse.Namespace) -> int:
     append(table, args.store)
     if not args.core and not args.target:  # the core table describes the whole library
         write_atomically(REPOSITORY / "cores" / "README.md", cores_table.render(table))
-    print(f"wrote {csv_path} and {md_path}, added {len(table)} rows to {args.store}")
+    goals_path, _ = write_goals(table, args.reports)
+    print(f"wrote {csv_path}, {md_path} and {goals_path}, added {len(table)} rows to {args.store}")
     return 1 if failed else 0
+
+
+def command_goals(args: argparse.Namespace) -> int:
+    if not args.results.exists():
+        raise RobobenchError(f"{args.results}: no results table; `robobench run` writes it")
+    path, text = write_goals(pd.read_csv(args.results), args.reports)
+    print(text, end="")
+    print(f"wrote {path}")
+    return 0
 
 
 def _parsed(paths: Sequence[Path], device: str | None) -> tuple[list[Record], list[str]]:
@@ -146,6 +158,12 @@ def parser() -> argparse.ArgumentParser:
     imports.add_argument("--device", help="the part, for reports that do not name it")
     imports.add_argument("--store", type=Path, default=REPOSITORY / "reports" / STORE_NAME, help="results store")
     imports.set_defaults(func=command_import)
+
+    goals = commands.add_parser("goals", help="the apps' quality goals, measured, beside the published numbers")
+    goals.add_argument("--results", type=Path, default=REPOSITORY / "reports" / "results.csv",
+                       help="a results table from robobench run")
+    goals.add_argument("--reports", type=Path, default=REPOSITORY / "reports", help="where goals.md goes")
+    goals.set_defaults(func=command_goals)
     return top
 
 
