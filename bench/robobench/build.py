@@ -14,8 +14,10 @@ from pathlib import Path
 
 from robobench.cores import FUSESOC_CONF, REPOSITORY, fusesoc_session
 from robobench.devices import part_of
-from robobench.errors import RobobenchError
+from robobench.errors import ParseError, RobobenchError
+from robobench.matrix import VENDOR_PROGRAMS
 from robobench.parsers import nextpnr, yosys
+from robobench.parsers.detect import parse_file, report_files
 from robobench.records import Record
 from robobench.taxonomy import family_of
 from robobench.toolchain.environment import find_program
@@ -68,8 +70,10 @@ def load_spec(vlnv: str, target: str, build_root: Path = Path("build")) -> Build
         core.get_flags(target)
     except RuntimeError as error:
         raise RobobenchError(str(error)) from None
-    flow = core.get_flow(flags)
+    flow = core.get_flow(flags) or getattr(core.get_data({}).targets[target], "default_tool", None)
     flow_options = core.get_flow_options(flags)
+    if flow in ("diamond", "quartus"):  # edalize's older tool API: the part is a tool option
+        flow_options = core.get_tool_options({**flags, "tool": flow})
     part = part_of(flow, flow_options)
     family = family_of(part) or ARCH_FAMILY.get(str(flow_options.get("arch")))
     return BuildSpec(str(core.name), target, flow, part, family, build_root)
@@ -95,6 +99,12 @@ def read_reports(spec: BuildSpec) -> list[Record]:
     if tool and report.is_file():
         records += nextpnr.parse_report_json(report.read_text(), str(report), tool=tool,
                                              tool_version=nextpnr_version(tool), device=spec.part)
+    if spec.flow in VENDOR_PROGRAMS:  # the vendor's own reports, by name, through the same parsers as `parse`
+        for path in report_files([REPOSITORY / spec.work_root]):
+            try:
+                records += parse_file(path)
+            except ParseError:
+                continue  # a file named like a report that is not one of the readable kinds
     return records
 
 

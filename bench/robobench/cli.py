@@ -13,6 +13,7 @@ from __future__ import annotations
 import argparse
 import json
 import os
+import shutil
 import sys
 from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor
@@ -26,7 +27,7 @@ from robobench.cores import REPOSITORY
 from robobench.errors import ParseError, RobobenchError
 from robobench.fileio import write_atomically
 from robobench.goals import write_goals
-from robobench.matrix import open_flow_matrix
+from robobench.matrix import VENDOR_PROGRAMS, open_flow_matrix, vendor_matrix
 from robobench.parsers.common import with_device
 from robobench.parsers.detect import parse_file, report_files
 from robobench.records import RECORD_COLUMNS, Record
@@ -48,6 +49,16 @@ def command_run(args: argparse.Namespace) -> int:
     check_toolchain()
     env = tool_environment()
     builds = open_flow_matrix(args.core, args.target)
+    skipped = 0
+    for entry in vendor_matrix(args.core, args.target):  # built where the vendor's tool is on PATH
+        program = VENDOR_PROGRAMS[entry.flow]
+        if shutil.which(program):
+            builds.append(entry)
+        else:
+            skipped += 1
+            print(f"skipped: {program} not found ({entry.core.split(':')[-1]} for {entry.target})")
+    if not builds and skipped:
+        return 0
     if not builds:
         raise RobobenchError("no build matches the --core/--target filters")
     specs = [load_spec(entry.core, entry.target) for entry in builds]

@@ -27,9 +27,12 @@ def _hdl_files(vlnv: str, target: str) -> list[tuple[Path, bool]]:
     if core is None:
         raise RobobenchError(f"no core {vlnv} in the libraries of {FUSESOC_CONF}")
     flags = {"target": target, "is_toplevel": True}
+    legacy_tool = getattr(core.get_data({}).targets.get(target), "default_tool", None)
+    if legacy_tool and not core.get_flow(flags):  # edalize's older tool API resolves filesets per tool
+        flags["tool"] = str(legacy_tool)
     files = []
     for dependency in fusesoc.cm.get_depends(core.name, flags):
-        for entry in dependency.get_files(flags):
+        for entry in dependency.get_files({**flags, "is_toplevel": dependency.name == core.name}):
             if str(entry.get("file_type", "")).startswith(HDL_FILE_TYPES):
                 files.append((Path(dependency.core_root) / entry["name"], bool(entry.get("is_include_file"))))
     return files

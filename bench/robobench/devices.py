@@ -18,7 +18,11 @@ def _option_value(options: Sequence[str], name: str) -> str | None:
 
 
 def part_of(flow: str | None, flow_options: Mapping[str, object]) -> str | None:
-    """The full part name of an open-flow build (``LFE5U-85F-6BG381C``), or None for other flows."""
+    """The full part name of a build (``LFE5U-85F-6BG381C``): from nextpnr's options in the open flows, from the
+    part or device option of a vendor tool (vivado, diamond, quartus); None for synthesis-only flows."""
+    vendor_part = flow_options.get("part") or flow_options.get("device")
+    if flow in ("vivado", "diamond", "quartus"):
+        return str(vendor_part) if vendor_part else None
     options = [str(o) for o in flow_options.get("nextpnr_options", []) or []]  # type: ignore[union-attr]
     if flow == "trellis":
         sizes = [ECP5_SIZES[o] for o in options if o in ECP5_SIZES]

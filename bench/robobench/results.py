@@ -14,6 +14,7 @@ import pandas as pd
 from robobench.build import BuildOutcome
 from robobench.cores import REPOSITORY
 from robobench.fileio import write_atomically
+from robobench.matrix import VENDOR_PROGRAMS
 from robobench.records import RECORD_COLUMNS, Record
 
 OPEN_TOOLCHAIN = "yosys+nextpnr"
@@ -54,9 +55,14 @@ def tidy(records: Iterable[Record], design: str, target: str | None, toolchain: 
     return pd.DataFrame(rows, columns=COLUMNS)
 
 
+def toolchain_of(flow: str | None) -> str:
+    """The toolchain column: the vendor tool's name, or the open flow's."""
+    return flow if flow in VENDOR_PROGRAMS else OPEN_TOOLCHAIN
+
+
 def results_table(outcomes: Iterable[BuildOutcome], yosys_backend: str) -> pd.DataFrame:
     shared = provenance(yosys_backend)
-    tables = [tidy(outcome.records, outcome.spec.design, outcome.spec.target, OPEN_TOOLCHAIN, shared)
+    tables = [tidy(outcome.records, outcome.spec.design, outcome.spec.target, toolchain_of(outcome.spec.flow), shared)
               for outcome in outcomes]
     return pd.concat(tables, ignore_index=True) if tables else pd.DataFrame(columns=COLUMNS)
 

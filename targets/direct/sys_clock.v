@@ -1,5 +1,6 @@
-// sys_clock (simulation and lint): the system clock is the board clock, locked from the start.
-// The boards' versions (targets/<board>/sys_clock.v) make OUT_HZ from IN_HZ with their PLLs.
+// sys_clock (no PLL): the system clock is the board clock, locked from the start; for simulation, lint and
+// boards whose oscillator already runs at the system clock. The others (targets/<board>/sys_clock.v) make
+// OUT_HZ from IN_HZ with their PLLs.
 `default_nettype none
 
 module sys_clock #(
@@ -13,7 +14,7 @@ module sys_clock #(
 
     generate
         if (IN_HZ != OUT_HZ) begin : no_pll
-            initial $fatal(1, "sys_clock: simulation has no PLL, so IN_HZ must equal OUT_HZ");
+            initial $fatal(1, "sys_clock (no PLL): IN_HZ must equal OUT_HZ");
         end
     endgenerate
 

@@ -1,0 +1,63 @@
+# Zybo Z7-20 (xc7z020clg400-1) PL pins, read from Digilent's master XDC (Rev. B). Board-neutral port names.
+# Camera 0 on Pmods JB + JC (PCLK on JB[4], MRCC P), the GoPiGo3 SPI on JE, camera 1 on JD (PCLK on JD[4],
+# SRCC P; + JC[6..7], JE[4]), camera 2 on JA (+ JE[5..7]). The board has no VGA port: the apps run headless.
+
+set_property -dict { PACKAGE_PIN K17 IOSTANDARD LVCMOS33 } [get_ports { clk }]; # sysclk
+create_clock -add -name board_clk -period 8.00 -waveform {0 4.00} [get_ports { clk }]
+
+set_property -dict { PACKAGE_PIN M14 IOSTANDARD LVCMOS33 } [get_ports { led[0] }]; # led[0]
+set_property -dict { PACKAGE_PIN M15 IOSTANDARD LVCMOS33 } [get_ports { led[1] }]; # led[1]
+set_property -dict { PACKAGE_PIN G14 IOSTANDARD LVCMOS33 } [get_ports { led[2] }]; # led[2]
+set_property -dict { PACKAGE_PIN D18 IOSTANDARD LVCMOS33 } [get_ports { led[3] }]; # led[3]
+set_property -dict { PACKAGE_PIN Y11 IOSTANDARD LVCMOS33 } [get_ports { led[4] }]; # led5_r
+set_property -dict { PACKAGE_PIN T5 IOSTANDARD LVCMOS33 } [get_ports { led[5] }]; # led5_g
+set_property -dict { PACKAGE_PIN Y12 IOSTANDARD LVCMOS33 } [get_ports { led[6] }]; # led5_b
+set_property -dict { PACKAGE_PIN V16 IOSTANDARD LVCMOS33 } [get_ports { led[7] }]; # led6_r
+set_property -dict { PACKAGE_PIN K18 IOSTANDARD LVCMOS33 } [get_ports { btn[0] }]; # btn[0]
+set_property -dict { PACKAGE_PIN P16 IOSTANDARD LVCMOS33 } [get_ports { btn[1] }]; # btn[1]
+set_property -dict { PACKAGE_PIN Y7 IOSTANDARD LVCMOS33 } [get_ports { cam_pclk[0] }]; # jb[4]
+set_property -dict { PACKAGE_PIN Y6 IOSTANDARD LVCMOS33 } [get_ports { cam_vsync[0] }]; # jb[5]
+set_property -dict { PACKAGE_PIN V6 IOSTANDARD LVCMOS33 } [get_ports { cam_href[0] }]; # jb[6]
+set_property -dict { PACKAGE_PIN V8 IOSTANDARD LVCMOS33 } [get_ports { cam_d[0] }]; # jb[0]
+set_property -dict { PACKAGE_PIN W8 IOSTANDARD LVCMOS33 } [get_ports { cam_d[1] }]; # jb[1]
+set_property -dict { PACKAGE_PIN U7 IOSTANDARD LVCMOS33 } [get_ports { cam_d[2] }]; # jb[2]
+set_property -dict { PACKAGE_PIN V7 IOSTANDARD LVCMOS33 } [get_ports { cam_d[3] }]; # jb[3]
+set_property -dict { PACKAGE_PIN V15 IOSTANDARD LVCMOS33 } [get_ports { cam_d[4] }]; # jc[0]
+set_property -dict { PACKAGE_PIN W15 IOSTANDARD LVCMOS33 } [get_ports { cam_d[5] }]; # jc[1]
+set_property -dict { PACKAGE_PIN T11 IOSTANDARD LVCMOS33 } [get_ports { cam_d[6] }]; # jc[2]
+set_property -dict { PACKAGE_PIN T10 IOSTANDARD LVCMOS33 } [get_ports { cam_d[7] }]; # jc[3]
+set_property -dict { PACKAGE_PIN W6 IOSTANDARD LVCMOS33 } [get_ports { cam_xclk }]; # jb[7]
+set_property -dict { PACKAGE_PIN W14 IOSTANDARD LVCMOS33 } [get_ports { cam_sioc }]; # jc[4]
+set_property -dict { PACKAGE_PIN Y14 IOSTANDARD LVCMOS33 } [get_ports { cam_siod }]; # jc[5]
+set_property -dict { PACKAGE_PIN V12 IOSTANDARD LVCMOS33 } [get_ports { spi_sck }]; # je[0]
+set_property -dict { PACKAGE_PIN W16 IOSTANDARD LVCMOS33 } [get_ports { spi_mosi }]; # je[1]
+set_property -dict { PACKAGE_PIN J15 IOSTANDARD LVCMOS33 } [get_ports { spi_cs_n }]; # je[2]
+set_property -dict { PACKAGE_PIN H15 IOSTANDARD LVCMOS33 } [get_ports { spi_miso }]; # je[3]
+set_property -dict { PACKAGE_PIN U14 IOSTANDARD LVCMOS33 } [get_ports { cam_pclk[1] }]; # jd[4]
+set_property -dict { PACKAGE_PIN U15 IOSTANDARD LVCMOS33 } [get_ports { cam_vsync[1] }]; # jd[5]
+set_property -dict { PACKAGE_PIN V17 IOSTANDARD LVCMOS33 } [get_ports { cam_href[1] }]; # jd[6]
+set_property -dict { PACKAGE_PIN T14 IOSTANDARD LVCMOS33 } [get_ports { cam_d[8] }]; # jd[0]
+set_property -dict { PACKAGE_PIN T15 IOSTANDARD LVCMOS33 } [get_ports { cam_d[9] }]; # jd[1]
+set_property -dict { PACKAGE_PIN P14 IOSTANDARD LVCMOS33 } [get_ports { cam_d[10] }]; # jd[2]
+set_property -dict { PACKAGE_PIN R14 IOSTANDARD LVCMOS33 } [get_ports { cam_d[11] }]; # jd[3]
+set_property -dict { PACKAGE_PIN V18 IOSTANDARD LVCMOS33 } [get_ports { cam_d[12] }]; # jd[7]
+set_property -dict { PACKAGE_PIN T12 IOSTANDARD LVCMOS33 } [get_ports { cam_d[13] }]; # jc[6]
+set_property -dict { PACKAGE_PIN U12 IOSTANDARD LVCMOS33 } [get_ports { cam_d[14] }]; # jc[7]
+set_property -dict { PACKAGE_PIN V13 IOSTANDARD LVCMOS33 } [get_ports { cam_d[15] }]; # je[4]
+set_property -dict { PACKAGE_PIN N15 IOSTANDARD LVCMOS33 } [get_ports { cam_pclk[2] }]; # ja[0]
+set_property -dict { PACKAGE_PIN L14 IOSTANDARD LVCMOS33 } [get_ports { cam_vsync[2] }]; # ja[1]
+set_property -dict { PACKAGE_PIN K16 IOSTANDARD LVCMOS33 } [get_ports { cam_href[2] }]; # ja[2]
+set_property -dict { PACKAGE_PIN K14 IOSTANDARD LVCMOS33 } [get_ports { cam_d[16] }]; # ja[3]
+set_property -dict { PACKAGE_PIN N16 IOSTANDARD LVCMOS33 } [get_ports { cam_d[17] }]; # ja[4]
+set_property -dict { PACKAGE_PIN L15 IOSTANDARD LVCMOS33 } [get_ports { cam_d[18] }]; # ja[5]
+set_property -dict { PACKAGE_PIN J16 IOSTANDARD LVCMOS33 } [get_ports { cam_d[19] }]; # ja[6]
+set_property -dict { PACKAGE_PIN J14 IOSTANDARD LVCMOS33 } [get_ports { cam_d[20] }]; # ja[7]
+set_property -dict { PACKAGE_PIN U17 IOSTANDARD LVCMOS33 } [get_ports { cam_d[21] }]; # je[5]
+set_property -dict { PACKAGE_PIN T17 IOSTANDARD LVCMOS33 } [get_ports { cam_d[22] }]; # je[6]
+set_property -dict { PACKAGE_PIN Y17 IOSTANDARD LVCMOS33 } [get_ports { cam_d[23] }]; # je[7]
+
+set_property CLOCK_DEDICATED_ROUTE FALSE [get_nets -quiet -of_objects [get_ports -quiet {cam_pclk[2]}]]
+create_clock -add -name cam_pclk0 -period 40.00 [get_ports -quiet {cam_pclk[0]}]
+create_clock -add -name cam_pclk1 -period 40.00 [get_ports -quiet {cam_pclk[1]}]
+create_clock -add -name cam_pclk2 -period 40.00 [get_ports -quiet {cam_pclk[2]}]
+set_clock_groups -asynchronous -group [get_clocks -quiet -include_generated_clocks board_clk] -group [get_clocks -quiet cam_pclk0] -group [get_clocks -quiet cam_pclk1] -group [get_clocks -quiet cam_pclk2]
