@@ -8,6 +8,7 @@ module sys_clock #(
 ) (
     input  wire clk_in,
     output wire clk_sys,
+    output wire clk_cam,  // the cameras' XCLK: the system frequency on its own output where the PLL has one
     output wire locked
 );
 
@@ -20,7 +21,7 @@ module sys_clock #(
     SB_PLL40_CORE #(
         .FEEDBACK_PATH("SIMPLE"), .DIVR(4'd0), .DIVF(7'd66), .DIVQ(3'd5), .FILTER_RANGE(3'd1)
     ) pll (
-        .REFERENCECLK(clk_in), .PLLOUTCORE(), .PLLOUTGLOBAL(clk_sys), .LOCK(locked), .RESETB(1'b1),
+        .REFERENCECLK(clk_in), .PLLOUTCORE(clk_cam), .PLLOUTGLOBAL(clk_sys), .LOCK(locked), .RESETB(1'b1),
         .BYPASS(1'b0)
     );
 

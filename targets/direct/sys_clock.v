@@ -9,6 +9,7 @@ module sys_clock #(
 ) (
     input  wire clk_in,
     output wire clk_sys,
+    output wire clk_cam,  // the cameras' XCLK: the system frequency on its own output where the PLL has one
     output wire locked
 );
 
@@ -19,6 +20,7 @@ module sys_clock #(
     endgenerate
 
     assign clk_sys = clk_in;
+    assign clk_cam = clk_in;
     assign locked  = 1'b1;
 
 endmodule

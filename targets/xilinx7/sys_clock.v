@@ -9,6 +9,7 @@ module sys_clock #(
 ) (
     input  wire clk_in,
     output wire clk_sys,
+    output wire clk_cam,  // the cameras' XCLK: the system frequency on its own output where the PLL has one
     output wire locked
 );
 
@@ -20,15 +21,17 @@ module sys_clock #(
         end
     endgenerate
 
-    wire feedback, clk_mmcm;
+    wire feedback, clk_mmcm, clk_cam_mmcm;
     MMCME2_BASE #(
         .CLKIN1_PERIOD(1.0e9 / IN_HZ), .DIVCLK_DIVIDE(1), .CLKFBOUT_MULT_F(VCO_HZ / IN_HZ),
-        .CLKOUT0_DIVIDE_F(VCO_HZ / OUT_HZ)
+        .CLKOUT0_DIVIDE_F(VCO_HZ / OUT_HZ), .CLKOUT1_DIVIDE(VCO_HZ / OUT_HZ)
     ) mmcm (
-        .CLKIN1(clk_in), .CLKFBIN(feedback), .CLKFBOUT(feedback), .CLKOUT0(clk_mmcm), .LOCKED(locked),
+        .CLKIN1(clk_in), .CLKFBIN(feedback), .CLKFBOUT(feedback), .CLKOUT0(clk_mmcm), .CLKOUT1(clk_cam_mmcm),
+        .LOCKED(locked),
         .RST(1'b0), .PWRDWN(1'b0)
     );
     BUFG global (.I(clk_mmcm), .O(clk_sys));
+    BUFG camera (.I(clk_cam_mmcm), .O(clk_cam));
 
 endmodule
 

@@ -77,13 +77,15 @@ module follower #(
     localparam integer BW     = $clog2(((WIDTH + 7) / 8) * HEIGHT + 1);
 
     // Clocks and resets: the system domain waits for the PLL; each camera domain gets a synchronized copy.
-    wire sys_clk, locked;
-    sys_clock #(.IN_HZ(CLK_IN_HZ), .OUT_HZ(CLK_HZ)) clocks (.clk_in(clk), .clk_sys(sys_clk), .locked(locked));
+    wire sys_clk, cam_clk, locked;
+    sys_clock #(.IN_HZ(CLK_IN_HZ), .OUT_HZ(CLK_HZ)) clocks (
+        .clk_in(clk), .clk_sys(sys_clk), .clk_cam(cam_clk), .locked(locked)
+    );
     reg [3:0] reset_shift;
     initial reset_shift = 4'hf;  // the FPGA starts in reset, before the PLL is even locked
     always @(posedge sys_clk) reset_shift <= {reset_shift[2:0], !locked};
     wire rst = reset_shift[3];
-    assign cam_xclk = sys_clk;
+    assign cam_xclk = cam_clk;
 
     // Buttons: sampled at BUTTON_HZ, a press is a low-to-high step between two samples.
     localparam integer TICK = CLK_HZ / BUTTON_HZ;

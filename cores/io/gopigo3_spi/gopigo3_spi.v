@@ -58,7 +58,7 @@ module gopigo3_spi #(
     // Every slot's value in one vector (32 bits each, unused bits zero), what was last sent, and its message.
     wire [32*6-1:0] value = {led, led_red, led_green, led_blue, 16'd0, servo_us,
                              24'd0, pwm_right, 24'd0, pwm_left, 16'd0, dps_right, 16'd0, dps_left};
-    reg  [32*6-1:0] sent;
+    reg  [32*6-1:0] sent;    // written slot by slot with constant indices: a disabled slot's stays 0
     reg  [5:0]      unsent;  // set at reset: every enabled slot goes out once
 
     reg  [5:0] due;
@@ -68,72 +68,89 @@ module gopigo3_spi #(
     // Round robin: the first due slot after the one served last.
     reg [2:0] last_slot, pick;
     reg       any_due;
-    reg [3:0] slot;
+    reg [3:0] candidate;
     integer step;
     always @* begin
         pick    = 3'd0;
         any_due = 1'b0;
         for (step = 6; step >= 1; step = step - 1) begin
-            slot = {1'b0, last_slot} + step[3:0];
-            if (slot >= 4'd6) slot = slot - 4'd6;
-            if (due[slot[2:0]]) begin
-                pick    = slot[2:0];
+            candidate = {1'b0, last_slot} + step[3:0];
+            if (candidate >= 4'd6) candidate = candidate - 4'd6;
+            if (due[candidate[2:0]]) begin
+                pick    = candidate[2:0];
                 any_due = 1'b1;
             end
         end
     end
 
-    function automatic [47:0] message(input [2:0] which, input [31:0] v);
-        case (which)
-            3'd0:    message = {ADDR, SET_MOTOR_DPS, 8'd1, v[14:0], 1'b0, 8'd0};
-            3'd1:    message = {ADDR, SET_MOTOR_DPS, 8'd2, v[14:0], 1'b0, 8'd0};
-            3'd2:    message = {ADDR, SET_MOTOR_PWM, 8'd1, v[7:0], 16'd0};
-            3'd3:    message = {ADDR, SET_MOTOR_PWM, 8'd2, v[7:0], 16'd0};
-            3'd4:    message = {ADDR, SET_SERVO, SERVO[7:0], v[15:0], 8'd0};
-            default: message = {ADDR, SET_LED, v};
+    // A message goes out byte by byte, each byte picked from the slot's value as it was latched into `sent` when
+    // the message began, so no message-wide shift register is needed.
+    function automatic [7:0] message_byte(input [2:0] which, input [2:0] index, input [31:0] v);
+        case (index)
+            3'd0:    message_byte = ADDR;
+            3'd1:    message_byte = (which <= 3'd1) ? SET_MOTOR_DPS : (which <= 3'd3) ? SET_MOTOR_PWM :
+                                    (which == 3'd4) ? SET_SERVO : SET_LED;
+            3'd2:    message_byte = (which == 3'd5) ? v[31:24] : (which == 3'd4) ? SERVO[7:0] :
+                                    {7'd0, which[0]} + 8'd1;  // ports: MOTOR_LEFT 1, MOTOR_RIGHT 2
+            3'd3:    message_byte = (which == 3'd5) ? v[23:16] : (which <= 3'd1) ? v[14:7] :
+                                    (which <= 3'd3) ? v[7:0] : v[15:8];
+            3'd4:    message_byte = (which == 3'd5) ? v[15:8] : (which <= 3'd1) ? {v[6:0], 1'b0} : v[7:0];
+            default: message_byte = v[7:0];
         endcase
     endfunction
 
-    function automatic [5:0] message_bits(input [2:0] which);
+    function automatic [2:0] last_byte(input [2:0] which);
         case (which)
-            3'd2, 3'd3: message_bits = 6'd32;
-            3'd5:       message_bits = 6'd48;
-            default:    message_bits = 6'd40;
+            3'd2, 3'd3: last_byte = 3'd3;
+            3'd5:       last_byte = 3'd5;
+            default:    last_byte = 3'd4;
         endcase
     endfunction
-
-    wire [47:0] next_message = message(pick, value[32*pick +: 32]);
 
     reg [2:0]    state;
     reg [TW-1:0] timer;
-    reg [47:0]   shift;
-    reg [5:0]    bits_left;
+    reg [2:0]    slot;        // the slot being sent
+    reg [2:0]    byte_index;  // of its message
+    reg [2:0]    bit_index;   // of that byte, MSB first
+    reg [7:0]    shift;
+    reg  [31:0]  held;       // the value of the slot being sent
+    integer m;
+    always @* begin
+        held = 32'd0;
+        for (m = 0; m < 6; m = m + 1) if (slot == m[2:0]) held = sent[32*m +: 32];
+    end
+    wire [7:0]   next_byte = message_byte(slot, byte_index + 3'd1, held);
     wire         timer_done = (timer == {TW{1'b0}});
     assign busy = (state != IDLE);
 
     always @(posedge clk) begin
         if (rst) begin
-            sent      <= {32 * 6{1'b0}};
-            unsent    <= 6'b111111;
-            last_slot <= 3'd5;
-            state     <= SPACE;  // a guard time first: a reset may have cut a message short
-            timer     <= GUARD[TW-1:0] - 1'b1;
-            shift     <= 48'd0;
-            bits_left <= 6'd0;
-            sck       <= 1'b0;
-            mosi      <= 1'b0;
-            cs_n      <= 1'b1;
+            sent       <= {32 * 6{1'b0}};
+            unsent     <= 6'b111111;
+            last_slot  <= 3'd5;
+            state      <= SPACE;  // a guard time first: a reset may have cut a message short
+            timer      <= GUARD[TW-1:0] - 1'b1;
+            slot       <= 3'd0;
+            byte_index <= 3'd0;
+            bit_index  <= 3'd0;
+            shift      <= 8'd0;
+            sck        <= 1'b0;
+            mosi       <= 1'b0;
+            cs_n       <= 1'b1;
         end else begin
             if (!timer_done) timer <= timer - 1'b1;
+            for (k = 0; k < 6; k = k + 1)
+                if (ENABLE[k] && state == IDLE && any_due && pick == k[2:0]) sent[32*k +: 32] <= value[32*k +: 32];
             case (state)
                 IDLE:
                     if (any_due) begin
-                        sent[32*pick +: 32] <= value[32*pick +: 32];
                         unsent[pick]        <= 1'b0;
                         last_slot           <= pick;
-                        shift               <= next_message;
-                        mosi                <= next_message[47];
-                        bits_left           <= message_bits(pick);
+                        slot                <= pick;
+                        byte_index          <= 3'd0;
+                        bit_index           <= 3'd0;
+                        shift               <= ADDR;
+                        mosi                <= ADDR[7];
                         cs_n                <= 1'b0;
                         timer               <= GUARD[TW-1:0] - 1'b1;
                         state               <= LEAD;
@@ -147,15 +164,19 @@ module gopigo3_spi #(
                 HIGH:
                     if (timer_done) begin
                         sck       <= 1'b0;
-                        bits_left <= bits_left - 1'b1;
-                        if (bits_left == 6'd1) begin
+                        bit_index <= bit_index + 3'd1;
+                        timer     <= HALF[TW-1:0] - 1'b1;
+                        state     <= LOW;
+                        if (bit_index != 3'd7) begin
+                            shift <= shift << 1;
+                            mosi  <= shift[6];
+                        end else if (byte_index != last_byte(slot)) begin
+                            byte_index <= byte_index + 3'd1;
+                            shift      <= next_byte;
+                            mosi       <= next_byte[7];
+                        end else begin
                             timer <= GUARD[TW-1:0] - 1'b1;
                             state <= TRAIL;
-                        end else begin
-                            shift <= shift << 1;
-                            mosi  <= shift[46];
-                            timer <= HALF[TW-1:0] - 1'b1;
-                            state <= LOW;
                         end
                     end
                 TRAIL:
