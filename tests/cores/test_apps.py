@@ -1,10 +1,14 @@
 """The apps' top levels under Verilator: small frames (64x48 from a 128x96 sensor) so a scene takes milliseconds;
 the same RTL the board targets build, with the simulation stand-in for the board's PLL."""
 
+from pathlib import Path
+
 import pytest
 from cocotb_run import BENCH_HDL, run_cocotb
 
-from robobench.cores import hdl_sources
+from robobench.build import load_spec, run_build
+from robobench.cores import cores_with_target, hdl_sources
+from robobench.toolchain import tool_environment
 
 APPS = {"follower_1cam": (1, 0), "follower_2cam": (2, 0), "tracker_3cam": (2, 1)}
 
@@ -21,3 +25,18 @@ def test_self_balancing_app() -> None:
     parameters = {"CLK_HZ": 12_000_000, "BAUD": 115_200, "PWM_HZ": 20_000, "KP": 64, "KD": 256, "SHIFT": 4,
                   "SETPOINT": 9000}
     run_cocotb("fpga-robotics:apps:self_balancing", "self_balancing", "tb_self_balancing", parameters)
+
+
+SIMULATED = cores_with_target("sim")
+
+
+def test_every_app_has_a_sim_target() -> None:
+    assert {f"fpga-robotics:apps:{app}" for app in (*APPS, "self_balancing")} <= set(SIMULATED)
+
+
+@pytest.mark.parametrize("vlnv", SIMULATED)
+def test_sim_target_passes(vlnv: str) -> None:
+    """`fusesoc run --target sim`: the app's self-checking Verilator simulation builds, runs and says PASS."""
+    outcome = run_build(load_spec(vlnv, "sim", build_root=Path("build") / "appsim"), tool_environment())
+    log = outcome.log.read_text()
+    assert outcome.returncode == 0 and "_sim: PASS" in log, log[-3000:]
