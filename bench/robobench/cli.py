@@ -6,6 +6,7 @@
     robobench parse PATH...   read tool reports (any vendor) into records: a table, or --json lines
     robobench import PATH...  add reports from another machine to the store under a design and toolchain name
     robobench goals           the apps' quality goals against reports/results.csv, written to reports/goals.md
+    robobench regress         compare reports/results.csv with reports/baseline/: exit 1 on any regression
 """
 
 from __future__ import annotations
@@ -21,7 +22,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from robobench import cores_table
+from robobench import cores_table, regress
 from robobench.build import load_spec, run_build
 from robobench.cores import REPOSITORY
 from robobench.errors import ParseError, RobobenchError
@@ -82,6 +83,26 @@ def command_run(args: argparse.Namespace) -> int:
     goals_path, _ = write_goals(table, args.reports)
     print(f"wrote {csv_path}, {md_path} and {goals_path}, added {len(table)} rows to {args.store}")
     return 1 if failed else 0
+
+
+def command_regress(args: argparse.Namespace) -> int:
+    baseline_csv = args.baseline / "results.csv"
+    if not args.results.exists():
+        raise RobobenchError(f"{args.results}: no results table; `robobench run` writes it")
+    current = pd.read_csv(args.results)
+    if args.update_baseline:
+        write_atomically(baseline_csv, current.to_csv(index=False))
+        print(f"baseline updated: {baseline_csv} ({len(current)} rows)")
+        return 0
+    if not baseline_csv.exists():
+        raise RobobenchError(f"{baseline_csv}: no baseline; accept a run with --update-baseline")
+    changes = regress.compare(current, pd.read_csv(baseline_csv), regress.load_rules(args.baseline / "rules.toml"))
+    report = regress.render(changes)
+    print(report, end="")
+    if args.summary:
+        with args.summary.open("a") as summary:  # GitHub's job summary is appended to, by design
+            summary.write(report)
+    return 1 if regress.failed(changes) else 0
 
 
 def command_goals(args: argparse.Namespace) -> int:
@@ -175,6 +196,14 @@ def parser() -> argparse.ArgumentParser:
                        help="a results table from robobench run")
     goals.add_argument("--reports", type=Path, default=REPOSITORY / "reports", help="where goals.md goes")
     goals.set_defaults(func=command_goals)
+
+    gate = commands.add_parser("regress", help="compare a run with the committed baseline; exit 1 on a regression")
+    gate.add_argument("--results", type=Path, default=REPOSITORY / "reports" / "results.csv", help="the run")
+    gate.add_argument("--baseline", type=Path, default=REPOSITORY / "reports" / "baseline",
+                      help="directory with results.csv and rules.toml")
+    gate.add_argument("--update-baseline", action="store_true", help="accept the run as the new baseline")
+    gate.add_argument("--summary", type=Path, help="also append the Markdown report here ($GITHUB_STEP_SUMMARY)")
+    gate.set_defaults(func=command_regress)
     return top
 
 
