@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import re
 import subprocess
 import sys
@@ -12,7 +13,7 @@ from functools import cache
 from importlib import metadata
 from pathlib import Path
 
-from robobench.cores import FUSESOC_CONF, REPOSITORY, fusesoc_session
+from robobench.cores import FUSESOC_CONF, REPOSITORY, fusesoc_session, target_flags
 from robobench.devices import part_of
 from robobench.errors import ParseError, RobobenchError
 from robobench.matrix import VENDOR_PROGRAMS
@@ -21,7 +22,7 @@ from robobench.parsers.detect import parse_file, report_files
 from robobench.records import Record
 from robobench.taxonomy import family_of
 from robobench.toolchain.environment import find_program
-from robobench.toolchain.launcher import NEXTPNR_REPORT
+from robobench.toolchain.launcher import NEXTPNR_REPORT, STAGES
 from robobench.toolchain.yosys import STAT_JSON
 
 ARCH_FAMILY = {"ecp5": "ECP5", "ice40": "iCE40"}  # synthesis-only targets name no part, only an arch
@@ -58,6 +59,7 @@ class BuildOutcome:
     log: Path
     records: list[Record] = field(default_factory=list)
     bitstream: Path | None = None
+    cached: bool = False  # reused from an earlier build with the same inputs (robobench.cache)
 
 
 def load_spec(vlnv: str, target: str, build_root: Path = Path("build")) -> BuildSpec:
@@ -65,15 +67,14 @@ def load_spec(vlnv: str, target: str, build_root: Path = Path("build")) -> Build
     core = fusesoc_session().get_core(vlnv)
     if core is None:
         raise RobobenchError(f"no core {vlnv} in the libraries of {FUSESOC_CONF}")
-    flags = {"target": target, "is_toplevel": True}
     try:
         core.get_flags(target)
     except RuntimeError as error:
         raise RobobenchError(str(error)) from None
-    flow = core.get_flow(flags) or getattr(core.get_data({}).targets[target], "default_tool", None)
-    flow_options = core.get_flow_options(flags)
-    if flow in ("diamond", "quartus"):  # edalize's older tool API: the part is a tool option
-        flow_options = core.get_tool_options({**flags, "tool": flow})
+    flags = target_flags(core, target)
+    flow = core.get_flow(flags) or flags.get("tool")
+    # edalize's older tool API (diamond, quartus) keeps the part in the tool's options
+    flow_options = core.get_tool_options(flags) if "tool" in flags else core.get_flow_options(flags)
     part = part_of(flow, flow_options)
     family = family_of(part) or ARCH_FAMILY.get(str(flow_options.get("arch")))
     return BuildSpec(str(core.name), target, flow, part, family, build_root)
@@ -99,6 +100,9 @@ def read_reports(spec: BuildSpec) -> list[Record]:
     if tool and report.is_file():
         records += nextpnr.parse_report_json(report.read_text(), str(report), tool=tool,
                                              tool_version=nextpnr_version(tool), device=spec.part)
+    stages = REPOSITORY / spec.work_root / STAGES
+    if stages.is_file():
+        records += stage_records(stages.read_text(), str(stages), spec.part)
     if spec.flow in VENDOR_PROGRAMS:  # the vendor's own reports, by name, through the same parsers as `parse`
         for path in report_files([REPOSITORY / spec.work_root]):
             try:
@@ -106,6 +110,28 @@ def read_reports(spec: BuildSpec) -> list[Record]:
             except ParseError:
                 continue  # a file named like a report that is not one of the readable kinds
     return records
+
+
+def stage_records(text: str, path: str, device: str | None) -> list[Record]:
+    """Wall time and peak memory of each tool stage, as the toolchain launcher measured them."""
+    records = []
+    for line in text.splitlines():
+        stage = json.loads(line)
+        for resource, unit in (("seconds", "s"), ("peak_memory_mb", "MB")):
+            records.append(Record(path, stage["stage"], None, device, family_of(device), resource, stage["stage"],
+                                  unit, used=float(stage[resource])))
+    return records
+
+
+def finished(spec: BuildSpec, returncode: int, seconds: float, log: Path, cached: bool = False) -> BuildOutcome:
+    """The outcome of a build that ran (or ran before): its reports and bitstream when it succeeded."""
+    outcome = BuildOutcome(spec, returncode, seconds, log, cached=cached)
+    if returncode == 0:
+        outcome.records = read_reports(spec)
+        suffix = BITSTREAM_SUFFIX.get(spec.flow)
+        bitstreams = sorted((REPOSITORY / spec.work_root).glob(f"*{suffix}")) if suffix else []
+        outcome.bitstream = bitstreams[0] if bitstreams else None
+    return outcome
 
 
 def run_build(spec: BuildSpec, env: Mapping[str, str]) -> BuildOutcome:
@@ -119,10 +145,4 @@ def run_build(spec: BuildSpec, env: Mapping[str, str]) -> BuildOutcome:
     with log.open("w") as stream:
         returncode = subprocess.call(command, env=dict(env), stdout=stream, stderr=subprocess.STDOUT,
                                      cwd=REPOSITORY)
-    outcome = BuildOutcome(spec, returncode, time.monotonic() - start, log)
-    if returncode == 0:
-        outcome.records = read_reports(spec)
-        suffix = BITSTREAM_SUFFIX.get(spec.flow)
-        bitstreams = sorted(work_root.glob(f"*{suffix}")) if suffix else []
-        outcome.bitstream = bitstreams[0] if bitstreams else None
-    return outcome
+    return finished(spec, returncode, time.monotonic() - start, log)

@@ -23,7 +23,8 @@ from pathlib import Path
 import pandas as pd
 
 from robobench import cores_table, regress
-from robobench.build import load_spec, run_build
+from robobench.build import load_spec
+from robobench.cache import build_or_reuse
 from robobench.cores import REPOSITORY
 from robobench.errors import ParseError, RobobenchError
 from robobench.fileio import write_atomically
@@ -64,14 +65,14 @@ def command_run(args: argparse.Namespace) -> int:
         raise RobobenchError("no build matches the --core/--target filters")
     specs = [load_spec(entry.core, entry.target) for entry in builds]
     with ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        outcomes = list(pool.map(lambda spec: run_build(spec, env), specs))
+        outcomes = list(pool.map(lambda spec: build_or_reuse(spec, env, use_cache=not args.rebuild), specs))
     failed = 0
     for outcome in outcomes:
         spec = outcome.spec
         if outcome.returncode == 0:
             made = outcome.bitstream or "synthesis only"
-            print(f"built {spec.design} for {spec.target} ({spec.part or spec.family}) in "
-                  f"{outcome.seconds:.1f} s: {made}")
+            how = "unchanged, reused" if outcome.cached else f"built in {outcome.seconds:.1f} s"
+            print(f"{how}: {spec.design} for {spec.target} ({spec.part or spec.family}): {made}")
         else:
             failed += 1
             print(f"FAILED {spec.design} for {spec.target}: exit {outcome.returncode}, see {outcome.log}")
@@ -171,6 +172,7 @@ def parser() -> argparse.ArgumentParser:
     run.add_argument("--core", action="append",
                      help="only this core (VLNV without version, or its last part: color_detect); repeatable")
     run.add_argument("--target", action="append", help="only this target; repeatable")
+    run.add_argument("--rebuild", action="store_true", help="build even what the cache says is unchanged")
     run.add_argument("-j", "--jobs", type=int, default=os.cpu_count() or 1, help="builds in parallel")
     run.add_argument("--reports", type=Path, default=REPOSITORY / "reports", help="where results.csv/md go")
     run.add_argument("--store", type=Path, default=REPOSITORY / "reports" / STORE_NAME, help="results store")

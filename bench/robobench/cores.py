@@ -20,16 +20,22 @@ def fusesoc_session():
     return Fusesoc(Config(str(FUSESOC_CONF)))
 
 
+def target_flags(core, target: str) -> dict[str, object]:
+    """The flags fusesoc resolves a core's target with (edalize's older tool API also needs the tool)."""
+    flags: dict[str, object] = {"target": target, "is_toplevel": True}
+    legacy_tool = getattr(core.get_data({}).targets.get(target), "default_tool", None)
+    if legacy_tool and not core.get_flow(flags):
+        flags["tool"] = str(legacy_tool)
+    return flags
+
+
 def _hdl_files(vlnv: str, target: str) -> list[tuple[Path, bool]]:
     """(path, is an include file) of every Verilog file of a core and its dependencies, dependencies first."""
     fusesoc = fusesoc_session()
     core = fusesoc.get_core(vlnv)
     if core is None:
         raise RobobenchError(f"no core {vlnv} in the libraries of {FUSESOC_CONF}")
-    flags = {"target": target, "is_toplevel": True}
-    legacy_tool = getattr(core.get_data({}).targets.get(target), "default_tool", None)
-    if legacy_tool and not core.get_flow(flags):  # edalize's older tool API resolves filesets per tool
-        flags["tool"] = str(legacy_tool)
+    flags = target_flags(core, target)
     files = []
     for dependency in fusesoc.cm.get_depends(core.name, flags):
         for entry in dependency.get_files({**flags, "is_toplevel": dependency.name == core.name}):

@@ -6,13 +6,19 @@ edalize's Makefiles call ``$(EDALIZE_LAUNCHER) [env K=V ...] TOOL ARGS...``. Thi
 - ``nextpnr-*``, ``ecppack``, ``icepack``, ...: the ``yowasp-*`` command of the same name, with
   ``--report nextpnr_report.json`` added to nextpnr so every build leaves a machine-readable report;
 - anything else (verilator, make, vendor tools): run as given, found on PATH.
+
+Each command's wall time, peak memory (the operating system's rusage of its processes) and exit status are
+appended to ``stages.jsonl`` in the build directory: one line per stage (synthesis, place and route, bitstream).
 """
 
 from __future__ import annotations
 
+import json
 import os
+import resource
 import subprocess
 import sys
+import time
 from collections.abc import Sequence
 
 from robobench.errors import RobobenchError
@@ -25,6 +31,7 @@ YOWASP_TOOLS = frozenset({
     "icepack", "icebram", "icepll", "iceunpack", "icemulti",
 })
 NEXTPNR_REPORT = "nextpnr_report.json"
+STAGES = "stages.jsonl"
 
 
 def split_env_prefix(argv: Sequence[str]) -> tuple[dict[str, str], list[str]]:
@@ -56,10 +63,21 @@ def main(argv: Sequence[str]) -> int:
         return 2
     env = {**os.environ, **assignments}
     tool, args = words[0], words[1:]
+    start = time.monotonic()
     try:
-        if tool == "yosys":
-            return yosys.run_cli(args, env)
-        return subprocess.call(command_for(tool, args), env=env)
+        command = None if tool == "yosys" else command_for(tool, args)
+        status = yosys.run_cli(args, env) if command is None else subprocess.call(command, env=env)
     except RobobenchError as error:
         print(f"robobench: {error}", file=sys.stderr)
-        return 2
+        status = 2
+    record_stage(tool, time.monotonic() - start, status)
+    return status
+
+
+def record_stage(tool: str, seconds: float, status: int) -> None:
+    """Append this stage's measurements; ru_maxrss of the children is the largest one's peak, in KiB on Linux."""
+    peak_kib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    line = {"stage": tool, "seconds": round(seconds, 3), "peak_memory_mb": round(peak_kib / 1024, 1),
+            "exit": status}
+    with open(STAGES, "a") as stages:
+        stages.write(json.dumps(line) + "\n")

@@ -1,0 +1,68 @@
+"""The build cache and the store under interruption: a key changes exactly when a build input does, a no-op rerun
+reuses every build, and a run killed mid-way leaves a readable store that the rerun completes."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pandas as pd
+
+from robobench.build import load_spec
+from robobench.cache import build_key
+from robobench.cores import REPOSITORY
+from robobench.toolchain import tool_environment
+
+CORES = ["pwm", "uart_rx", "pulse_data_sync"]
+
+
+def test_key_follows_the_inputs() -> None:
+    env = tool_environment()
+    uart = load_spec("fpga-robotics:io:uart_rx", "synth_ecp5")
+    angle = load_spec("fpga-robotics:io:angle_rx", "synth_ecp5")
+    pwm = load_spec("fpga-robotics:io:pwm", "synth_ecp5")
+    before = {spec.design: build_key(spec, env) for spec in (uart, angle, pwm)}
+    assert build_key(uart, env) == before["uart_rx"], "a key is a function of the inputs"
+    assert build_key(load_spec("fpga-robotics:io:uart_rx", "synth_ice40"), env) != before["uart_rx"]
+    assert build_key(uart, {**env, "ROBOBENCH_YOSYS": "yowasp"}) != before["uart_rx"]
+    source = REPOSITORY / "cores" / "io" / "uart_rx" / "uart_rx.v"
+    text = source.read_text()
+    try:
+        source.write_text(text + "// a change\n")
+        after = {spec.design: build_key(spec, env) for spec in (uart, angle, pwm)}
+    finally:
+        source.write_text(text)
+    assert after["uart_rx"] != before["uart_rx"] and after["angle_rx"] != before["angle_rx"], "it and its users"
+    assert after["pwm"] == before["pwm"], "nothing else"
+
+
+def run(tmp_path: Path, *extra: str) -> subprocess.Popen:
+    command = [sys.executable, "-m", "robobench.cli", "run", "-j", "1", "--reports", str(tmp_path / "reports"),
+               "--store", str(tmp_path / "store.csv"), *[w for c in CORES for w in ("--core", c)], *extra]
+    return subprocess.Popen(command, cwd=REPOSITORY, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                            start_new_session=True)
+
+
+def test_killed_run_leaves_a_readable_store_and_the_rerun_completes(tmp_path: Path) -> None:
+    store = tmp_path / "store.csv"
+    pd.DataFrame({"design": ["earlier"], "target": ["x"]}).to_csv(store, index=False)  # an earlier run's rows
+    first = run(tmp_path, "--rebuild")
+    time.sleep(5)  # some builds done, one in flight
+    os.killpg(first.pid, signal.SIGKILL)
+    first.wait()
+    assert list(pd.read_csv(store)["design"]) == ["earlier"], "the store is whole: untouched by the killed run"
+    second = run(tmp_path)
+    said, _ = second.communicate(timeout=600)
+    assert second.returncode == 0, said
+    built = [line for line in said.splitlines() if line.startswith(("built in", "unchanged, reused"))]
+    assert len(built) == 2 * len(CORES), said
+    assert any(line.startswith("unchanged, reused") for line in built), "finished builds were not redone"
+    rows = pd.read_csv(store)
+    assert set(rows["design"]) == {"earlier", *CORES}
+    third = run(tmp_path)
+    said, _ = third.communicate(timeout=120)
+    assert said.count("unchanged, reused") == 2 * len(CORES), "a no-op rerun reuses everything"
