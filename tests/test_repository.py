@@ -56,7 +56,7 @@ def test_workflows_pass_zizmor() -> None:
 
 
 def test_workflows_exist() -> None:
-    assert [p.name for p in WORKFLOWS] == ["ci.yml"]
+    assert [p.name for p in WORKFLOWS] == ["ci.yml", "nightly.yml"]
 
 
 def test_ruff_clean() -> None:

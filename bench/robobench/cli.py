@@ -7,6 +7,7 @@
     robobench import PATH...  add reports from another machine to the store under a design and toolchain name
     robobench goals           the apps' quality goals against reports/results.csv, written to reports/goals.md
     robobench regress         compare reports/results.csv with reports/baseline/: exit 1 on any regression
+    robobench merge CSV...    join results tables of separate runs (CI matrix jobs) into reports/results.*
 """
 
 from __future__ import annotations
@@ -24,7 +25,7 @@ import pandas as pd
 
 from robobench import cores_table, regress
 from robobench.build import load_spec
-from robobench.cache import build_or_reuse
+from robobench.cache import build_or_reuse, changed_files, touched_by
 from robobench.cores import REPOSITORY
 from robobench.errors import ParseError, RobobenchError
 from robobench.fileio import write_atomically
@@ -51,8 +52,20 @@ def command_run(args: argparse.Namespace) -> int:
     check_toolchain()
     env = tool_environment()
     builds = open_flow_matrix(args.core, args.target)
+    vendor = vendor_matrix(args.core, args.target)
+    if args.changed_since:
+        changed = changed_files(args.changed_since)
+        builds, vendor = touched_by(builds, changed), touched_by(vendor, changed)
+    if args.json:
+        print(json.dumps([{"core": e.core, "design": e.core.split(":")[-1], "target": e.target, "flow": e.flow,
+                           "program": VENDOR_PROGRAMS.get(e.flow)} for e in builds + vendor]))
+        return 0
+    if args.changed_since:
+        print(f"{len(builds) + len(vendor)} builds read files changed since {args.changed_since}")
+        if not builds + vendor:
+            return 0
     skipped = 0
-    for entry in vendor_matrix(args.core, args.target):  # built where the vendor's tool is on PATH
+    for entry in vendor:  # built where the vendor's tool is on PATH
         program = VENDOR_PROGRAMS[entry.flow]
         if shutil.which(program):
             builds.append(entry)
@@ -104,6 +117,20 @@ def command_regress(args: argparse.Namespace) -> int:
         with args.summary.open("a") as summary:  # GitHub's job summary is appended to, by design
             summary.write(report)
     return 1 if regress.failed(changes) else 0
+
+
+def command_merge(args: argparse.Namespace) -> int:
+    tables = []
+    for path in args.tables:
+        try:
+            tables.append(pd.read_csv(path))
+        except (OSError, pd.errors.ParserError, pd.errors.EmptyDataError) as error:
+            raise RobobenchError(f"{path}:0: expected a results table from robobench run: {error}") from None
+    table = pd.concat(tables, ignore_index=True)
+    csv_path, md_path = write_results(table, args.reports)
+    goals_path, _ = write_goals(table, args.reports)
+    print(f"merged {len(tables)} tables, {len(table)} rows: wrote {csv_path}, {md_path} and {goals_path}")
+    return 0
 
 
 def command_goals(args: argparse.Namespace) -> int:
@@ -173,6 +200,9 @@ def parser() -> argparse.ArgumentParser:
                      help="only this core (VLNV without version, or its last part: color_detect); repeatable")
     run.add_argument("--target", action="append", help="only this target; repeatable")
     run.add_argument("--rebuild", action="store_true", help="build even what the cache says is unchanged")
+    run.add_argument("--changed-since", metavar="GIT_REF",
+                     help="only the builds whose files (sources, constraints, .core files) changed since GIT_REF")
+    run.add_argument("--json", action="store_true", help="only list the matching builds, as JSON (for CI matrices)")
     run.add_argument("-j", "--jobs", type=int, default=os.cpu_count() or 1, help="builds in parallel")
     run.add_argument("--reports", type=Path, default=REPOSITORY / "reports", help="where results.csv/md go")
     run.add_argument("--store", type=Path, default=REPOSITORY / "reports" / STORE_NAME, help="results store")
@@ -206,6 +236,11 @@ def parser() -> argparse.ArgumentParser:
     gate.add_argument("--update-baseline", action="store_true", help="accept the run as the new baseline")
     gate.add_argument("--summary", type=Path, help="also append the Markdown report here ($GITHUB_STEP_SUMMARY)")
     gate.set_defaults(func=command_regress)
+
+    merge = commands.add_parser("merge", help="join results tables of separate runs into one")
+    merge.add_argument("tables", nargs="+", type=Path, metavar="RESULTS_CSV")
+    merge.add_argument("--reports", type=Path, default=REPOSITORY / "reports", help="where results.csv/md go")
+    merge.set_defaults(func=command_merge)
     return top
 
 

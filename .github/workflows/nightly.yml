@@ -1,0 +1,131 @@
+name: nightly
+
+on:
+  schedule:
+    - cron: "17 2 * * *"
+  workflow_dispatch:
+
+permissions:
+  contents: read
+
+jobs:
+  plan:
+    name: The build matrix, from the .core files
+    runs-on: ubuntu-24.04
+    outputs:
+      open: ${{ steps.matrix.outputs.open }}
+      vendor: ${{ steps.matrix.outputs.vendor }}
+    steps:
+      - uses: actions/checkout@11bd71901bbe5b1630ceea73d27597364c9af683 # v4.2.2
+        with:
+          persist-credentials: false
+      - uses: actions/setup-python@0b93645e9fea7318ecaed2b359559ac225c90a2b # v5.3.0
+        with:
+          python-version: "3.11"
+      - name: List the builds
+        id: matrix
+        env:
+          # Tools with a self-hosted runner labelled after them, e.g. "vivado quartus" (a repository variable).
+          VENDOR_RUNNERS: ${{ vars.VENDOR_RUNNERS }}
+        run: |
+          python3 -m venv .venv && .venv/bin/pip install -e .
+          .venv/bin/robobench run --json > matrix.json
+          .venv/bin/python - <<'PY' >> "$GITHUB_OUTPUT"
+          import json, os
+          entries = json.load(open("matrix.json"))
+          runners = {"diamondc": "diamond", "vivado": "vivado", "quartus_sh": "quartus"}
+          have = set(os.environ.get("VENDOR_RUNNERS", "").split())
+          open_builds = [e for e in entries if e["program"] is None]
+          vendor = [dict(e, runner=runners[e["program"]]) for e in entries
+                    if e["program"] and runners[e["program"]] in have]
+          print("open=" + json.dumps(open_builds))
+          print("vendor=" + json.dumps(vendor))
+          PY
+
+  open:
+    name: ${{ matrix.design }} on ${{ matrix.target }}
+    needs: plan
+    runs-on: ubuntu-24.04
+    timeout-minutes: 60
+    strategy:
+      fail-fast: false
+      matrix:
+        include: ${{ fromJSON(needs.plan.outputs.open) }}
+    steps:
+      - uses: actions/checkout@11bd71901bbe5b1630ceea73d27597364c9af683 # v4.2.2
+        with:
+          persist-credentials: false
+      - uses: actions/setup-python@0b93645e9fea7318ecaed2b359559ac225c90a2b # v5.3.0
+        with:
+          python-version: "3.11"
+      - name: Cache the YoWASP tools' compiled WebAssembly
+        uses: actions/cache@1bd1e32a3bdc45362d1e726936510720a7c30a57 # v4.2.0
+        with:
+          path: ~/.cache/YoWASP
+          key: yowasp-${{ hashFiles('pyproject.toml') }}
+      - name: Build
+        env:
+          CORE: ${{ matrix.core }}
+          TARGET: ${{ matrix.target }}
+        run: |
+          python3 -m venv .venv && .venv/bin/pip install -e .
+          .venv/bin/robobench run --core "$CORE" --target "$TARGET" --reports out --store out/store.csv
+      - uses: actions/upload-artifact@65c4c4a1ddee5b72f698fdd19549f0f0fb45cf08 # v4.6.0
+        with:
+          name: results-${{ matrix.design }}-${{ matrix.target }}
+          path: out/results.csv
+
+  vendor:
+    name: ${{ matrix.design }} on ${{ matrix.target }} (${{ matrix.runner }})
+    needs: plan
+    if: needs.plan.outputs.vendor != '[]'
+    runs-on: [self-hosted, "${{ matrix.runner }}"]
+    timeout-minutes: 240
+    strategy:
+      fail-fast: false
+      matrix:
+        include: ${{ fromJSON(needs.plan.outputs.vendor) }}
+    steps:
+      - uses: actions/checkout@11bd71901bbe5b1630ceea73d27597364c9af683 # v4.2.2
+        with:
+          persist-credentials: false
+      - name: Build with the vendor tool
+        env:
+          CORE: ${{ matrix.core }}
+          TARGET: ${{ matrix.target }}
+        run: |
+          python3 -m venv .venv && .venv/bin/pip install -e .
+          .venv/bin/robobench run --core "$CORE" --target "$TARGET" --reports out --store out/store.csv
+      - uses: actions/upload-artifact@65c4c4a1ddee5b72f698fdd19549f0f0fb45cf08 # v4.6.0
+        with:
+          name: results-${{ matrix.design }}-${{ matrix.target }}
+          path: out/results.csv
+
+  collate:
+    name: Collate, goals and the regression gate
+    needs: [open, vendor]
+    if: always() && needs.open.result != 'cancelled'
+    runs-on: ubuntu-24.04
+    steps:
+      - uses: actions/checkout@11bd71901bbe5b1630ceea73d27597364c9af683 # v4.2.2
+        with:
+          persist-credentials: false
+      - uses: actions/setup-python@0b93645e9fea7318ecaed2b359559ac225c90a2b # v5.3.0
+        with:
+          python-version: "3.11"
+      - uses: actions/download-artifact@fa0a91b85d4f404e444e00e005971372dc801d16 # v4.1.8
+        with:
+          pattern: results-*
+          path: collected
+      - name: Merge, render, gate
+        run: |
+          python3 -m venv .venv && .venv/bin/pip install -e .
+          .venv/bin/robobench merge collected/*/results.csv
+          cat reports/goals.md >> "$GITHUB_STEP_SUMMARY"
+          .venv/bin/robobench regress --summary "$GITHUB_STEP_SUMMARY"
+      - uses: actions/upload-artifact@65c4c4a1ddee5b72f698fdd19549f0f0fb45cf08 # v4.6.0
+        if: always()
+        with:
+          name: nightly-reports
+          path: reports/
+          retention-days: 90
