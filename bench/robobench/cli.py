@@ -8,6 +8,7 @@
     robobench goals           the apps' quality goals against reports/results.csv, written to reports/goals.md
     robobench regress         compare reports/results.csv with reports/baseline/: exit 1 on any regression
     robobench merge CSV...    join results tables of separate runs (CI matrix jobs) into reports/results.*
+    robobench tables          the paper's Tables 1 to 4 from the store (Markdown, HTML, LaTeX, CSV)
 """
 
 from __future__ import annotations
@@ -35,7 +36,9 @@ from robobench.parsers.common import with_device
 from robobench.parsers.detect import parse_file, report_files
 from robobench.records import RECORD_COLUMNS, Record
 from robobench.results import markdown_table, provenance, results_table, tidy, write_results
-from robobench.store import STORE_NAME, append
+from robobench.store import STORE_NAME, append, latest_runs
+from robobench.store import load as load_store
+from robobench.tables import write_tables
 from robobench.toolchain import check_toolchain, shell_exports, tool_environment
 
 PARSE_COLUMNS = ["file", "tool", "tool_version", "device", "resource", "native_name", "unit", "used", "available",
@@ -91,11 +94,13 @@ def command_run(args: argparse.Namespace) -> int:
             print(f"FAILED {spec.design} for {spec.target}: exit {outcome.returncode}, see {outcome.log}")
     table = results_table(outcomes, env["ROBOBENCH_YOSYS"])
     csv_path, md_path = write_results(table, args.reports)
-    append(table, args.store)
+    store = append(table, args.store)
     if not args.core and not args.target:  # the core table describes the whole library
         write_atomically(REPOSITORY / "cores" / "README.md", cores_table.render(table))
     goals_path, _ = write_goals(table, args.reports)
-    print(f"wrote {csv_path}, {md_path} and {goals_path}, added {len(table)} rows to {args.store}")
+    tables = write_tables(latest_runs(store), args.reports / "tables")
+    print(f"wrote {csv_path}, {md_path}, {goals_path} and {len(tables)} paper tables in {args.reports / 'tables'}, "
+          f"added {len(table)} rows to {args.store}")
     return 1 if failed else 0
 
 
@@ -130,6 +135,14 @@ def command_merge(args: argparse.Namespace) -> int:
     csv_path, md_path = write_results(table, args.reports)
     goals_path, _ = write_goals(table, args.reports)
     print(f"merged {len(tables)} tables, {len(table)} rows: wrote {csv_path}, {md_path} and {goals_path}")
+    return 0
+
+
+def command_tables(args: argparse.Namespace) -> int:
+    if not args.store.exists():
+        raise RobobenchError(f"{args.store}: no results store; `robobench run` and `robobench import` write it")
+    written = write_tables(latest_runs(load_store(args.store)), args.out)
+    print(f"wrote {len(written)} files to {args.out}")
     return 0
 
 
@@ -241,6 +254,12 @@ def parser() -> argparse.ArgumentParser:
     merge.add_argument("tables", nargs="+", type=Path, metavar="RESULTS_CSV")
     merge.add_argument("--reports", type=Path, default=REPOSITORY / "reports", help="where results.csv/md go")
     merge.set_defaults(func=command_merge)
+
+    tables = commands.add_parser("tables", help="the paper's Tables 1 to 4 beside the published numbers")
+    tables.add_argument("--store", type=Path, default=REPOSITORY / "reports" / STORE_NAME,
+                        help="the results store: the latest run or import of each design x target x toolchain")
+    tables.add_argument("--out", type=Path, default=REPOSITORY / "reports" / "tables", help="where they go")
+    tables.set_defaults(func=command_tables)
     return top
 
 

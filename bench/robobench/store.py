@@ -28,3 +28,13 @@ def append(rows: pd.DataFrame, store: Path) -> pd.DataFrame:
     combined = rows if existing.empty else pd.concat([existing, rows], ignore_index=True, sort=False)
     write_atomically(store, combined.to_csv(index=False))
     return combined
+
+
+def latest_runs(table: pd.DataFrame) -> pd.DataFrame:
+    """Of every design x target x toolchain, the rows of its most recent run or import (by run_date)."""
+    if table.empty:
+        return table
+    keys = ["design", "target", "toolchain"]
+    dated = table.assign(_key=table[keys].astype(str).agg("|".join, axis=1))
+    newest = dated.groupby("_key")["run_date"].transform("max")
+    return dated[dated["run_date"] == newest].drop(columns="_key")
