@@ -19,7 +19,7 @@ import os
 import shutil
 import sys
 from collections.abc import Sequence
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import ThreadPoolExecutor, as_completed
 from pathlib import Path
 
 import pandas as pd
@@ -34,8 +34,9 @@ from robobench.goals import write_goals
 from robobench.matrix import VENDOR_PROGRAMS, open_flow_matrix, vendor_matrix
 from robobench.parsers.common import with_device
 from robobench.parsers.detect import parse_file, report_files
+from robobench.progress import reporter
 from robobench.records import RECORD_COLUMNS, Record
-from robobench.results import markdown_table, provenance, results_table, tidy, write_results
+from robobench.results import markdown_table, provenance, results_table, tidy, toolchain_of, write_results
 from robobench.store import STORE_NAME, append, latest_runs
 from robobench.store import load as load_store
 from robobench.tables import write_tables
@@ -56,6 +57,13 @@ def command_run(args: argparse.Namespace) -> int:
     env = tool_environment()
     builds = open_flow_matrix(args.core, args.target)
     vendor = vendor_matrix(args.core, args.target)
+    if args.toolchain:
+        builds = [e for e in builds if toolchain_of(e.flow) in args.toolchain]
+        vendor = [e for e in vendor if toolchain_of(e.flow) in args.toolchain]
+    if args.family:
+        wanted = {family.lower() for family in args.family}
+        builds, vendor = ([e for e in entries if str(load_spec(e.core, e.target).family).lower() in wanted]
+                          for entries in (builds, vendor))
     if args.changed_since:
         changed = changed_files(args.changed_since)
         builds, vendor = touched_by(builds, changed), touched_by(vendor, changed)
@@ -80,18 +88,12 @@ def command_run(args: argparse.Namespace) -> int:
     if not builds:
         raise RobobenchError("no build matches the --core/--target filters")
     specs = [load_spec(entry.core, entry.target) for entry in builds]
-    with ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        outcomes = list(pool.map(lambda spec: build_or_reuse(spec, env, use_cache=not args.rebuild), specs))
-    failed = 0
-    for outcome in outcomes:
-        spec = outcome.spec
-        if outcome.returncode == 0:
-            made = outcome.bitstream or "synthesis only"
-            how = "unchanged, reused" if outcome.cached else f"built in {outcome.seconds:.1f} s"
-            print(f"{how}: {spec.design} for {spec.target} ({spec.part or spec.family}): {made}")
-        else:
-            failed += 1
-            print(f"FAILED {spec.design} for {spec.target}: exit {outcome.returncode}, see {outcome.log}")
+    with ThreadPoolExecutor(max_workers=args.jobs) as pool, reporter(len(specs)) as report:
+        futures = [pool.submit(build_or_reuse, spec, env, not args.rebuild) for spec in specs]
+        for future in as_completed(futures):
+            report(future.result())
+    outcomes = [future.result() for future in futures]  # the matrix's order, whatever finished first
+    failed = sum(outcome.returncode != 0 for outcome in outcomes)
     table = results_table(outcomes, env["ROBOBENCH_YOSYS"])
     csv_path, md_path = write_results(table, args.reports)
     store = append(table, args.store)
@@ -212,6 +214,9 @@ def parser() -> argparse.ArgumentParser:
     run.add_argument("--core", action="append",
                      help="only this core (VLNV without version, or its last part: color_detect); repeatable")
     run.add_argument("--target", action="append", help="only this target; repeatable")
+    run.add_argument("--toolchain", action="append",
+                     help="only this toolchain: yosys+nextpnr, diamond, vivado or quartus; repeatable")
+    run.add_argument("--family", action="append", help="only this device family: ECP5, iCE40, ...; repeatable")
     run.add_argument("--rebuild", action="store_true", help="build even what the cache says is unchanged")
     run.add_argument("--changed-since", metavar="GIT_REF",
                      help="only the builds whose files (sources, constraints, .core files) changed since GIT_REF")
