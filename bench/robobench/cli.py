@@ -9,6 +9,7 @@
     robobench regress         compare reports/results.csv with reports/baseline/: exit 1 on any regression
     robobench merge CSV...    join results tables of separate runs (CI matrix jobs) into reports/results.*
     robobench tables          the paper's Tables 1 to 4 from the store (Markdown, HTML, LaTeX, CSV)
+    robobench report          plots and the one-page HTML report of reports/results.csv; --screenshot PNG
 """
 
 from __future__ import annotations
@@ -34,8 +35,10 @@ from robobench.goals import write_goals
 from robobench.matrix import VENDOR_PROGRAMS, open_flow_matrix, vendor_matrix
 from robobench.parsers.common import with_device
 from robobench.parsers.detect import parse_file, report_files
+from robobench.plots import write_plots
 from robobench.progress import reporter
 from robobench.records import RECORD_COLUMNS, Record
+from robobench.report import REPORT_NAME, screenshot, write_report
 from robobench.results import markdown_table, provenance, results_table, tidy, toolchain_of, write_results
 from robobench.store import STORE_NAME, append, latest_runs
 from robobench.store import load as load_store
@@ -101,8 +104,10 @@ def command_run(args: argparse.Namespace) -> int:
         write_atomically(REPOSITORY / "cores" / "README.md", cores_table.render(table))
     goals_path, _ = write_goals(table, args.reports)
     tables = write_tables(latest_runs(store), args.reports / "tables")
-    print(f"wrote {csv_path}, {md_path}, {goals_path} and {len(tables)} paper tables in {args.reports / 'tables'}, "
-          f"added {len(table)} rows to {args.store}")
+    write_plots(latest_runs(store), store, args.reports / "plots")
+    page = write_report(table, args.reports / "plots", args.reports / "baseline", args.reports / REPORT_NAME)
+    print(f"wrote {csv_path}, {md_path}, {goals_path}, {len(tables)} paper tables in {args.reports / 'tables'}, "
+          f"the plots in {args.reports / 'plots'} and {page}; added {len(table)} rows to {args.store}")
     return 1 if failed else 0
 
 
@@ -145,6 +150,19 @@ def command_tables(args: argparse.Namespace) -> int:
         raise RobobenchError(f"{args.store}: no results store; `robobench run` and `robobench import` write it")
     written = write_tables(latest_runs(load_store(args.store)), args.out)
     print(f"wrote {len(written)} files to {args.out}")
+    return 0
+
+
+def command_report(args: argparse.Namespace) -> int:
+    if not args.results.exists():
+        raise RobobenchError(f"{args.results}: no results table; `robobench run` writes it")
+    results = pd.read_csv(args.results)
+    store = load_store(args.store)
+    write_plots(results, store if not store.empty else results, args.reports / "plots")
+    page = write_report(results, args.reports / "plots", args.reports / "baseline", args.reports / REPORT_NAME)
+    print(f"wrote {page}")
+    if args.screenshot:
+        print(screenshot(page, args.screenshot))
     return 0
 
 
@@ -265,6 +283,13 @@ def parser() -> argparse.ArgumentParser:
                         help="the results store: the latest run or import of each design x target x toolchain")
     tables.add_argument("--out", type=Path, default=REPOSITORY / "reports" / "tables", help="where they go")
     tables.set_defaults(func=command_tables)
+
+    report = commands.add_parser("report", help="the plots and the one-page HTML report of a run")
+    report.add_argument("--results", type=Path, default=REPOSITORY / "reports" / "results.csv")
+    report.add_argument("--store", type=Path, default=REPOSITORY / "reports" / STORE_NAME, help="for the trends")
+    report.add_argument("--reports", type=Path, default=REPOSITORY / "reports", help="where plots/ and the page go")
+    report.add_argument("--screenshot", type=Path, metavar="PNG", help="render the page with headless Chromium")
+    report.set_defaults(func=command_report)
     return top
 
 

@@ -1,0 +1,101 @@
+"""The plots, PNG and SVG (matplotlib, no display): Fig. 9 style grouped bars of each app's resource use in
+percent of the part, toolchains side by side; each app's Fmax per clock against twice its constraint; and every
+tracked metric's trend over the runs recorded in the store."""
+
+from __future__ import annotations
+
+import io
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+import pandas as pd
+
+from robobench.fileio import write_atomically
+from robobench.goals import PUBLISHED
+from robobench.tables import APPS, TABLES, long_table
+
+TREND_METRICS = (("TRELLIS_COMB", "ECP5 LUT4"), ("DP16KD", "ECP5 DP16KD"), ("ICESTORM_LC", "iCE40 logic cells"))
+
+
+def _save(figure: plt.Figure, directory: Path, name: str) -> list[Path]:
+    paths = []
+    for fmt in ("png", "svg"):
+        buffer = io.BytesIO()
+        figure.savefig(buffer, format=fmt, dpi=110, bbox_inches="tight", metadata={"Date": None} if fmt == "svg"
+                       else {"Software": None})
+        path = directory / f"{name}.{fmt}"
+        write_atomically(path, buffer.getvalue())
+        paths.append(path)
+    plt.close(figure)
+    return paths
+
+
+def fig9_series(results: pd.DataFrame) -> dict[str, pd.DataFrame]:
+    """Percent of the part per app and resource, for each source: ours per table with results, and published."""
+    published = pd.read_csv(PUBLISHED)
+    series = {}
+    for spec in TABLES[:2]:  # the ECP5 tables: the same part, so percentages compare
+        table = long_table(results, spec, published)
+        if table["percent"].notna().any():
+            series[f"this project, {spec.toolchain}"] = table.pivot(index="resource", columns="app", values="percent")
+        series[f"published, {spec.toolchain}"] = table.pivot(index="resource", columns="app",
+                                                             values="published_percent")
+    return series
+
+
+def fig9(results: pd.DataFrame, directory: Path) -> list[Path]:
+    series = fig9_series(results)
+    resources = [name for name, _ in TABLES[0].rows]
+    figure, axes = plt.subplots(1, len(APPS), figsize=(4 * len(APPS), 3.6), sharey=True)
+    width = 0.8 / len(series)
+    for axis, app in zip(axes, APPS, strict=True):
+        for k, (label, values) in enumerate(series.items()):
+            heights = [float(values.loc[r, app]) if r in values.index and pd.notna(values.loc[r, app]) else 0.0
+                       for r in resources]
+            axis.bar([x + k * width for x in range(len(resources))], heights, width, label=label)
+        axis.set_xticks([x + width * (len(series) - 1) / 2 for x in range(len(resources))], resources)
+        axis.set_title(app)
+    axes[0].set_ylabel("% of the LFE5U-85F")
+    axes[-1].legend(fontsize="small")
+    figure.suptitle("Resource use per app (Fig. 9 style)")
+    return _save(figure, directory, "fig9_resources")
+
+
+def fmax(results: pd.DataFrame, directory: Path) -> list[Path]:
+    clocks = results[(results["resource"] == "fmax_mhz") & results["design"].isin([*APPS, "self_balancing"])]
+    figure, axis = plt.subplots(figsize=(8, 3.6))
+    if clocks.empty:
+        axis.text(0.5, 0.5, "no app built", ha="center", va="center")
+    else:
+        labels = [f"{r.design}\n{r.target}\n{str(r.clock)[:18]}" for r in clocks.itertuples()]
+        axis.bar(range(len(clocks)), clocks["fmax_mhz"].astype(float), label="Fmax")
+        axis.scatter(range(len(clocks)), 2 * clocks["constraint_mhz"].astype(float), color="red", marker="_", s=400,
+                     label="goal: 2 x the clock", zorder=3)
+        axis.set_xticks(range(len(clocks)), labels, fontsize=6)
+        axis.legend(fontsize="small")
+    axis.set_ylabel("MHz")
+    axis.set_title("Fmax per app, target and clock")
+    return _save(figure, directory, "fmax")
+
+
+def trends(store: pd.DataFrame, directory: Path) -> list[Path]:
+    figure, axes = plt.subplots(1, len(TREND_METRICS), figsize=(5 * len(TREND_METRICS), 3.4))
+    for axis, (native, title) in zip(axes, TREND_METRICS, strict=True):
+        rows = store[(store.get("native_name") == native) & store["tool"].astype(str).str.startswith("nextpnr")]
+        for (design, target), group in rows.groupby(["design", "target"]):  # one line per build
+            group = group.sort_values("run_date")
+            axis.plot(pd.to_datetime(group["run_date"]), group["used"].astype(float), marker="o",
+                      label=f"{design} ({target})")
+        axis.set_title(title)
+        axis.tick_params(axis="x", labelrotation=30, labelsize=6)
+        if rows.groupby(["design", "target"]).ngroups <= 8 and not rows.empty:
+            axis.legend(fontsize="x-small")
+    figure.suptitle("Trends over the recorded runs")
+    return _save(figure, directory, "trends")
+
+
+def write_plots(results: pd.DataFrame, store: pd.DataFrame, directory: Path) -> list[Path]:
+    return [*fig9(results, directory), *fmax(results, directory), *trends(store, directory)]

@@ -1,0 +1,48 @@
+"""The plots and the HTML report of the committed run: every plot in PNG and SVG, one self-contained page with the
+gate, the goals, the four tables and the plots inline; rendered by headless Chromium where one is installed."""
+
+from __future__ import annotations
+
+import re
+import shutil
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+from robobench.cli import main
+from robobench.cores import REPOSITORY
+from robobench.report import CHROMIUM
+
+
+@pytest.fixture(scope="module")
+def reports(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("reports")
+    shutil.copytree(REPOSITORY / "reports" / "baseline", out / "baseline")
+    assert main(["report", "--results", str(REPOSITORY / "reports" / "results.csv"), "--reports", str(out)]) == 0
+    return out
+
+
+def test_every_plot_in_both_formats(reports: Path) -> None:
+    names = sorted(p.name for p in (reports / "plots").iterdir())
+    assert names == sorted(f"{n}.{f}" for n in ("fig9_resources", "fmax", "trends") for f in ("png", "svg"))
+    for png in (reports / "plots").glob("*.png"):
+        assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and png.stat().st_size > 10_000
+
+
+def test_the_page_is_self_contained(reports: Path) -> None:
+    page = (reports / "report.html").read_text()
+    assert page.count("<svg") == 3 and page.count('class="paper-table"') == 4
+    assert "Regression gate" in page and "PASS" in page  # the committed run against its own baseline
+    assert not re.search(r'(src|href)="(https?:|file:|/)', page), "nothing fetched when the page opens"
+    results = pd.read_csv(REPOSITORY / "reports" / "results.csv")
+    assert str(results["git_commit"].iloc[0]) in page
+
+
+def test_headless_chromium_renders_it(reports: Path, tmp_path: Path) -> None:
+    if not any(shutil.which(name) for name in CHROMIUM):
+        pytest.skip("skipped: chromium not found (apt-get install chromium)")
+    shot = tmp_path / "report.png"
+    assert main(["report", "--results", str(REPOSITORY / "reports" / "results.csv"), "--reports", str(reports),
+                 "--screenshot", str(shot)]) == 0
+    assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and shot.stat().st_size > 20_000
