@@ -29,7 +29,7 @@ jobs:
           VENDOR_RUNNERS: ${{ vars.VENDOR_RUNNERS }}
         run: |
           python3 -m venv .venv && .venv/bin/pip install -e .
-          .venv/bin/robobench run --json > matrix.json
+          .venv/bin/robobench run --list > matrix.json
           .venv/bin/python - <<'PY' >> "$GITHUB_OUTPUT"
           import json, os
           entries = json.load(open("matrix.json"))

@@ -40,6 +40,7 @@ class BuildSpec:
     part: str | None
     family: str | None = None
     build_root: Path = Path("build")  # relative to the repository: YoWASP tools cannot see /tmp
+    seed: str = "default"  # the placer's --seed, as the target sets it; "default" is the tool's own
 
     @property
     def design(self) -> str:
@@ -77,7 +78,9 @@ def load_spec(vlnv: str, target: str, build_root: Path = Path("build")) -> Build
     flow_options = core.get_tool_options(flags) if "tool" in flags else core.get_flow_options(flags)
     part = part_of(flow, flow_options)
     family = family_of(part) or ARCH_FAMILY.get(str(flow_options.get("arch")))
-    return BuildSpec(str(core.name), target, flow, part, family, build_root)
+    options = [str(o) for o in flow_options.get("nextpnr_options", []) or []]
+    seed = options[options.index("--seed") + 1] if "--seed" in options[:-1] else "default"
+    return BuildSpec(str(core.name), target, flow, part, family, build_root, seed)
 
 
 @cache

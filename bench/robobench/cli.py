@@ -31,7 +31,7 @@ from robobench.cache import build_or_reuse, changed_files, touched_by
 from robobench.cores import REPOSITORY
 from robobench.errors import ParseError, RobobenchError
 from robobench.fileio import write_atomically
-from robobench.goals import write_goals
+from robobench.goals import update_readme, write_goals
 from robobench.matrix import VENDOR_PROGRAMS, open_flow_matrix, vendor_matrix
 from robobench.parsers.common import with_device
 from robobench.parsers.detect import parse_file, report_files
@@ -70,7 +70,7 @@ def command_run(args: argparse.Namespace) -> int:
     if args.changed_since:
         changed = changed_files(args.changed_since)
         builds, vendor = touched_by(builds, changed), touched_by(vendor, changed)
-    if args.json:
+    if args.list:
         print(json.dumps([{"core": e.core, "design": e.core.split(":")[-1], "target": e.target, "flow": e.flow,
                            "program": VENDOR_PROGRAMS.get(e.flow)} for e in builds + vendor]))
         return 0
@@ -85,13 +85,16 @@ def command_run(args: argparse.Namespace) -> int:
             builds.append(entry)
         else:
             skipped += 1
-            print(f"skipped: {program} not found ({entry.core.split(':')[-1]} for {entry.target})")
+            design = entry.core.split(":")[-1]
+            print(json.dumps({"design": design, "target": entry.target, "flow": entry.flow, "status": "skipped",
+                              "reason": f"{program} not found"}) if args.json
+                  else f"skipped: {program} not found ({design} for {entry.target})")
     if not builds and skipped:
         return 0
     if not builds:
         raise RobobenchError("no build matches the --core/--target filters")
     specs = [load_spec(entry.core, entry.target) for entry in builds]
-    with ThreadPoolExecutor(max_workers=args.jobs) as pool, reporter(len(specs)) as report:
+    with ThreadPoolExecutor(max_workers=args.jobs) as pool, reporter(len(specs), as_json=args.json) as report:
         futures = [pool.submit(build_or_reuse, spec, env, not args.rebuild) for spec in specs]
         for future in as_completed(futures):
             report(future.result())
@@ -100,14 +103,16 @@ def command_run(args: argparse.Namespace) -> int:
     table = results_table(outcomes, env["ROBOBENCH_YOSYS"])
     csv_path, md_path = write_results(table, args.reports)
     store = append(table, args.store)
-    if not args.core and not args.target:  # the core table describes the whole library
-        write_atomically(REPOSITORY / "cores" / "README.md", cores_table.render(table))
-    goals_path, _ = write_goals(table, args.reports)
+    goals_path, goals_text = write_goals(table, args.reports)
+    if not (args.core or args.target or args.toolchain or args.family or args.changed_since):
+        write_atomically(REPOSITORY / "cores" / "README.md", cores_table.render(table))  # the whole library
+        update_readme(REPOSITORY / "README.md", goals_text)
     tables = write_tables(latest_runs(store), args.reports / "tables")
     write_plots(latest_runs(store), store, args.reports / "plots")
     page = write_report(table, args.reports / "plots", args.reports / "baseline", args.reports / REPORT_NAME)
     print(f"wrote {csv_path}, {md_path}, {goals_path}, {len(tables)} paper tables in {args.reports / 'tables'}, "
-          f"the plots in {args.reports / 'plots'} and {page}; added {len(table)} rows to {args.store}")
+          f"the plots in {args.reports / 'plots'} and {page}; added {len(table)} rows to {args.store}",
+          file=sys.stderr if args.json else sys.stdout)  # with --json, stdout is JSON lines only
     return 1 if failed else 0
 
 
@@ -238,7 +243,8 @@ def parser() -> argparse.ArgumentParser:
     run.add_argument("--rebuild", action="store_true", help="build even what the cache says is unchanged")
     run.add_argument("--changed-since", metavar="GIT_REF",
                      help="only the builds whose files (sources, constraints, .core files) changed since GIT_REF")
-    run.add_argument("--json", action="store_true", help="only list the matching builds, as JSON (for CI matrices)")
+    run.add_argument("--list", action="store_true", help="only list the matching builds, as JSON (for CI matrices)")
+    run.add_argument("--json", action="store_true", help="report each finished build as a JSON line (for machines)")
     run.add_argument("-j", "--jobs", type=int, default=os.cpu_count() or 1, help="builds in parallel")
     run.add_argument("--reports", type=Path, default=REPOSITORY / "reports", help="where results.csv/md go")
     run.add_argument("--store", type=Path, default=REPOSITORY / "reports" / STORE_NAME, help="results store")

@@ -126,3 +126,17 @@ def write_goals(results: pd.DataFrame, reports: Path) -> tuple[Path, str]:
     text = render(goals, tool_versions(results))
     write_atomically(path, text)
     return path, text
+
+
+README_MARKERS = ("<!-- goals:begin (robobench run writes this table) -->", "<!-- goals:end -->")
+
+
+def update_readme(readme: Path, goals_markdown: str) -> None:
+    """Put the goals table (the rows of goals.md from its table header on) between the README's markers."""
+    text = readme.read_text()
+    begin, end = README_MARKERS
+    if begin not in text or end not in text:
+        return
+    table = goals_markdown[goals_markdown.index("| design |"):]
+    head, rest = text.split(begin, 1)
+    write_atomically(readme, f"{head}{begin}\n{table}{end}{rest.split(end, 1)[1]}")

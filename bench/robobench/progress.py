@@ -1,8 +1,10 @@
 """How `robobench run` reports builds as they finish: a live progress bar on a terminal (rich), plain lines
-elsewhere (CI logs, pipes), so a log reads the same whether or not anyone watched it."""
+elsewhere (CI logs, pipes), so a log reads the same whether or not anyone watched it, or one JSON object per
+build (--json) for machines."""
 
 from __future__ import annotations
 
+import json
 import sys
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -22,9 +24,21 @@ def describe(outcome: BuildOutcome) -> str:
     return f"{how}: {spec.design} for {spec.target} ({spec.part or spec.family}): {made}"
 
 
+def json_line(outcome: BuildOutcome) -> str:
+    spec = outcome.spec
+    return json.dumps({"design": spec.design, "target": spec.target, "flow": spec.flow, "part": spec.part,
+                       "status": "reused" if outcome.cached else ("built" if outcome.returncode == 0 else "failed"),
+                       "exit": outcome.returncode, "seconds": round(outcome.seconds, 3), "log": str(outcome.log),
+                       "bitstream": str(outcome.bitstream) if outcome.bitstream else None,
+                       "records": len(outcome.records)})
+
+
 @contextmanager
-def reporter(total: int, live: bool | None = None) -> Iterator:
+def reporter(total: int, live: bool | None = None, as_json: bool = False) -> Iterator:
     """A function to call with each finished build's outcome."""
+    if as_json:
+        yield lambda outcome: print(json_line(outcome), flush=True)
+        return
     if live is None:
         live = sys.stdout.isatty()
     if not live:

@@ -19,7 +19,7 @@ from robobench.records import RECORD_COLUMNS, Record
 
 OPEN_TOOLCHAIN = "yosys+nextpnr"
 KEY_COLUMNS = ["design", "target", "device", "family", "toolchain"]
-PROVENANCE_COLUMNS = ["yosys_backend", "git_commit", "git_dirty", "run_date", "host"]
+PROVENANCE_COLUMNS = ["yosys_backend", "seed", "git_commit", "git_dirty", "run_date", "host"]
 COLUMNS = KEY_COLUMNS + [c for c in RECORD_COLUMNS if c not in KEY_COLUMNS] + PROVENANCE_COLUMNS
 MARKDOWN_COLUMNS = ["design", "target", "device", "tool", "tool_version", "resource", "native_name", "used",
                     "available", "percent", "clock", "fmax_mhz", "constraint_mhz", "met"]
@@ -62,8 +62,8 @@ def toolchain_of(flow: str | None) -> str:
 
 def results_table(outcomes: Iterable[BuildOutcome], yosys_backend: str) -> pd.DataFrame:
     shared = provenance(yosys_backend)
-    tables = [tidy(outcome.records, outcome.spec.design, outcome.spec.target, toolchain_of(outcome.spec.flow), shared)
-              for outcome in outcomes]
+    tables = [tidy(outcome.records, outcome.spec.design, outcome.spec.target, toolchain_of(outcome.spec.flow),
+                   {**shared, "seed": outcome.spec.seed}) for outcome in outcomes]
     return pd.concat(tables, ignore_index=True) if tables else pd.DataFrame(columns=COLUMNS)
 
 
