@@ -35,7 +35,7 @@ from robobench.goals import update_readme, write_goals
 from robobench.matrix import VENDOR_PROGRAMS, open_flow_matrix, vendor_matrix
 from robobench.parsers.common import with_device
 from robobench.parsers.detect import parse_file, report_files
-from robobench.plots import write_plots
+from robobench.plots import DEFAULT_COMPARE, write_plots
 from robobench.progress import reporter
 from robobench.records import RECORD_COLUMNS, Record
 from robobench.report import REPORT_NAME, screenshot, write_report
@@ -163,7 +163,10 @@ def command_report(args: argparse.Namespace) -> int:
         raise RobobenchError(f"{args.results}: no results table; `robobench run` writes it")
     results = pd.read_csv(args.results)
     store = load_store(args.store)
-    write_plots(results, store if not store.empty else results, args.reports / "plots")
+    try:
+        write_plots(results, store if not store.empty else results, args.reports / "plots", tuple(args.compare))
+    except ValueError as error:
+        raise RobobenchError(str(error)) from None
     page = write_report(results, args.reports / "plots", args.reports / "baseline", args.reports / REPORT_NAME)
     print(f"wrote {page}")
     if args.screenshot:
@@ -295,6 +298,8 @@ def parser() -> argparse.ArgumentParser:
     report.add_argument("--store", type=Path, default=REPOSITORY / "reports" / STORE_NAME, help="for the trends")
     report.add_argument("--reports", type=Path, default=REPOSITORY / "reports", help="where plots/ and the page go")
     report.add_argument("--screenshot", type=Path, metavar="PNG", help="render the page with headless Chromium")
+    report.add_argument("--compare", nargs=2, default=list(DEFAULT_COMPARE), metavar="TOOLCHAIN",
+                        help="the two toolchains of the Fig. 9 plot (yosys+nextpnr, diamond, vivado, quartus)")
     report.set_defaults(func=command_report)
     return top
 

@@ -33,22 +33,32 @@ def _save(figure: plt.Figure, directory: Path, name: str) -> list[Path]:
     return paths
 
 
-def fig9_series(results: pd.DataFrame) -> dict[str, pd.DataFrame]:
-    """Percent of the part per app and resource, for each source: ours per table with results, and published."""
+CLASSES = {"RAM16K": "memory", "BRAM 36K": "memory", "Memory bits": "memory", "Logic Slice": "logic",
+           "Slice LUTs": "logic", "Logic elements": "logic", "IO Slice": "IO", "Bonded IOB": "IO", "IO pins": "IO"}
+DEFAULT_COMPARE = ("yosys+nextpnr", "diamond")  # the paper's Fig. 9: the open flow and Diamond on the same part
+
+
+def fig9_series(results: pd.DataFrame, toolchains: tuple[str, ...] = DEFAULT_COMPARE) -> dict[str, pd.DataFrame]:
+    """Percent of its part per app and resource class (memory, logic, IO), for each toolchain: this project's
+    builds where they exist, and the published numbers (Table 3 is shown for its first board, the Nexys4 DDR)."""
     published = pd.read_csv(PUBLISHED)
     series = {}
-    for spec in TABLES[:2]:  # the ECP5 tables: the same part, so percentages compare
+    for toolchain in toolchains:
+        spec = next((t for t in TABLES if t.toolchain == toolchain), None)
+        if spec is None:
+            raise ValueError(f"no paper table for toolchain {toolchain!r}: one of {[t.toolchain for t in TABLES]}")
         table = long_table(results, spec, published)
+        table = table[(table["board"] == spec.boards[0][1]) & table["resource"].isin(list(CLASSES))]
+        table = table.assign(resource=table["resource"].map(CLASSES))
         if table["percent"].notna().any():
-            series[f"this project, {spec.toolchain}"] = table.pivot(index="resource", columns="app", values="percent")
-        series[f"published, {spec.toolchain}"] = table.pivot(index="resource", columns="app",
-                                                             values="published_percent")
+            series[f"this project, {toolchain}"] = table.pivot(index="resource", columns="app", values="percent")
+        series[f"published, {toolchain}"] = table.pivot(index="resource", columns="app", values="published_percent")
     return series
 
 
-def fig9(results: pd.DataFrame, directory: Path) -> list[Path]:
-    series = fig9_series(results)
-    resources = [name for name, _ in TABLES[0].rows]
+def fig9(results: pd.DataFrame, directory: Path, toolchains: tuple[str, ...] = DEFAULT_COMPARE) -> list[Path]:
+    series = fig9_series(results, toolchains)
+    resources = ["memory", "logic", "IO"]
     figure, axes = plt.subplots(1, len(APPS), figsize=(4 * len(APPS), 3.6), sharey=True)
     width = 0.8 / len(series)
     for axis, app in zip(axes, APPS, strict=True):
@@ -58,9 +68,9 @@ def fig9(results: pd.DataFrame, directory: Path) -> list[Path]:
             axis.bar([x + k * width for x in range(len(resources))], heights, width, label=label)
         axis.set_xticks([x + width * (len(series) - 1) / 2 for x in range(len(resources))], resources)
         axis.set_title(app)
-    axes[0].set_ylabel("% of the LFE5U-85F")
+    axes[0].set_ylabel("% of the part")
     axes[-1].legend(fontsize="small")
-    figure.suptitle("Resource use per app (Fig. 9 style)")
+    figure.suptitle(f"Resource use per app (Fig. 9 style): {' vs '.join(toolchains)}")
     return _save(figure, directory, "fig9_resources")
 
 
@@ -97,5 +107,6 @@ def trends(store: pd.DataFrame, directory: Path) -> list[Path]:
     return _save(figure, directory, "trends")
 
 
-def write_plots(results: pd.DataFrame, store: pd.DataFrame, directory: Path) -> list[Path]:
-    return [*fig9(results, directory), *fmax(results, directory), *trends(store, directory)]
+def write_plots(results: pd.DataFrame, store: pd.DataFrame, directory: Path,
+                compare: tuple[str, ...] = DEFAULT_COMPARE) -> list[Path]:
+    return [*fig9(results, directory, compare), *fmax(results, directory), *trends(store, directory)]

@@ -46,3 +46,16 @@ def test_headless_chromium_renders_it(reports: Path, tmp_path: Path) -> None:
     assert main(["report", "--results", str(REPOSITORY / "reports" / "results.csv"), "--reports", str(reports),
                  "--screenshot", str(shot)]) == 0
     assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and shot.stat().st_size > 20_000
+
+
+def test_fig9_compares_any_two_toolchains(tmp_path: Path) -> None:
+    from robobench.plots import fig9_series
+
+    results = pd.read_csv(REPOSITORY / "reports" / "results.csv")
+    series = fig9_series(results, ("yosys+nextpnr", "vivado"))
+    assert list(series) == ["this project, yosys+nextpnr", "published, yosys+nextpnr", "published, vivado"]
+    assert series["published, vivado"].loc["logic", "tracker_3cam"] == 3.88  # Table 3, Nexys4 DDR, Slice LUTs
+    assert series["published, yosys+nextpnr"].loc["memory", "follower_1cam"] == 54  # Table 1, RAM16K
+    assert main(["report", "--results", str(REPOSITORY / "reports" / "results.csv"), "--reports", str(tmp_path),
+                 "--compare", "quartus", "diamond"]) == 0
+    assert main(["report", "--reports", str(tmp_path), "--compare", "icecube", "diamond"]) == 2
