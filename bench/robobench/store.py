@@ -31,10 +31,11 @@ def append(rows: pd.DataFrame, store: Path) -> pd.DataFrame:
 
 
 def latest_runs(table: pd.DataFrame) -> pd.DataFrame:
-    """Of every design x target x toolchain, the rows of its most recent run or import (by run_date)."""
+    """Of every design x target x toolchain, the rows of its most recent run or import (by run_date); rows that
+    lack a key or a date (an older store's) count as one group, dated earliest."""
     if table.empty:
         return table
-    keys = ["design", "target", "toolchain"]
-    dated = table.assign(_key=table[keys].astype(str).agg("|".join, axis=1))
-    newest = dated.groupby("_key")["run_date"].transform("max")
-    return dated[dated["run_date"] == newest].drop(columns="_key")
+    frame = table.reindex(columns=["design", "target", "toolchain", "run_date"]).fillna("").astype(str)
+    key = frame["design"] + "|" + frame["target"] + "|" + frame["toolchain"]
+    newest = frame["run_date"].groupby(key).transform("max")
+    return table[frame["run_date"] == newest]
