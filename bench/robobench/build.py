@@ -13,7 +13,7 @@ from functools import cache
 from importlib import metadata
 from pathlib import Path
 
-from robobench.cores import FUSESOC_CONF, REPOSITORY, fusesoc_session, target_flags
+from robobench.cores import FUSESOC_CONF, REPOSITORY, fusesoc_session, target_flags, target_flow
 from robobench.devices import part_of
 from robobench.errors import ParseError, RobobenchError
 from robobench.matrix import VENDOR_PROGRAMS
@@ -73,7 +73,7 @@ def load_spec(vlnv: str, target: str, build_root: Path = Path("build")) -> Build
     except RuntimeError as error:
         raise RobobenchError(str(error)) from None
     flags = target_flags(core, target)
-    flow = core.get_flow(flags) or flags.get("tool")
+    flow = target_flow(core, target)
     # edalize's older tool API (diamond, quartus) keeps the part in the tool's options
     flow_options = core.get_tool_options(flags) if "tool" in flags else core.get_flow_options(flags)
     part = part_of(flow, flow_options)

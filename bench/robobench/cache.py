@@ -18,7 +18,7 @@ from importlib import metadata
 from pathlib import Path
 
 from robobench.build import BuildOutcome, BuildSpec, finished, run_build
-from robobench.cores import REPOSITORY, fusesoc_session, target_flags
+from robobench.cores import REPOSITORY, dependencies, fusesoc_session, target_flags
 from robobench.errors import RobobenchError
 from robobench.fileio import write_atomically
 from robobench.matrix import MatrixEntry
@@ -38,15 +38,11 @@ def _version(package: str) -> str:
 
 def input_files(vlnv: str, target: str) -> list[tuple[str, Path]]:
     """(label, path) of every file a build reads: each .core file of its dependency tree and their files."""
-    fusesoc = fusesoc_session()
-    core = fusesoc.get_core(vlnv)
-    flags = target_flags(core, target)
     files = []
-    for dependency in fusesoc.cm.get_depends(core.name, flags):
+    for dependency, entries in dependencies(vlnv, target):
         files.append((f"core {dependency.name}", Path(dependency.core_file)))
-        for entry in dependency.get_files({**flags, "is_toplevel": dependency.name == core.name}):
-            files.append((f"file {dependency.name} {entry['name']} {entry.get('file_type')}",
-                          Path(dependency.core_root) / entry["name"]))
+        files += [(f"file {dependency.name} {entry['name']} {entry.get('file_type')}",
+                   Path(dependency.core_root) / entry["name"]) for entry in entries]
     return files
 
 

@@ -29,19 +29,30 @@ def target_flags(core, target: str) -> dict[str, object]:
     return flags
 
 
-def _hdl_files(vlnv: str, target: str) -> list[tuple[Path, bool]]:
-    """(path, is an include file) of every Verilog file of a core and its dependencies, dependencies first."""
+def target_flow(core, target: str) -> str | None:
+    """The target's edalize flow, or the tool of edalize's older tool API (diamond, quartus)."""
+    flags = target_flags(core, target)
+    flow = core.get_flow(flags) or flags.get("tool")
+    return str(flow) if flow else None
+
+
+def dependencies(vlnv: str, target: str) -> list[tuple[object, list[dict]]]:
+    """(core, its file entries) of a core's target and of every core it depends on, dependencies first, resolved
+    as fusesoc does (each core is the top level only for itself). A core with no files has an empty list."""
     fusesoc = fusesoc_session()
     core = fusesoc.get_core(vlnv)
     if core is None:
         raise RobobenchError(f"no core {vlnv} in the libraries of {FUSESOC_CONF}")
     flags = target_flags(core, target)
-    files = []
-    for dependency in fusesoc.cm.get_depends(core.name, flags):
-        for entry in dependency.get_files({**flags, "is_toplevel": dependency.name == core.name}):
-            if str(entry.get("file_type", "")).startswith(HDL_FILE_TYPES):
-                files.append((Path(dependency.core_root) / entry["name"], bool(entry.get("is_include_file"))))
-    return files
+    return [(dependency, dependency.get_files({**flags, "is_toplevel": dependency.name == core.name}))
+            for dependency in fusesoc.cm.get_depends(core.name, flags)]
+
+
+def _hdl_files(vlnv: str, target: str) -> list[tuple[Path, bool]]:
+    """(path, is an include file) of every Verilog file of a core and its dependencies, dependencies first."""
+    return [(Path(dependency.core_root) / entry["name"], bool(entry.get("is_include_file")))
+            for dependency, entries in dependencies(vlnv, target) for entry in entries
+            if str(entry.get("file_type", "")).startswith(HDL_FILE_TYPES)]
 
 
 def hdl_sources(vlnv: str, target: str = "default") -> list[Path]:

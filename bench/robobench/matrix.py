@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from robobench.cores import fusesoc_session
+from robobench.cores import fusesoc_session, target_flow
 
 OPEN_FLOWS = ("trellis", "icestorm")
 VENDOR_PROGRAMS = {"vivado": "vivado", "diamond": "diamondc", "quartus": "quartus_sh"}  # what must be on PATH
@@ -34,8 +34,7 @@ def _targets(cores: list[str] | None, targets: list[str] | None):
             if targets and target not in targets:
                 continue
             flags = {"target": target, "is_toplevel": True}
-            flow = core.get_flow(flags) or getattr(data, "default_tool", None)
-            yield name, target, flow and str(flow), dict(core.get_flow_options(flags)), data
+            yield name, target, target_flow(core, target), dict(core.get_flow_options(flags)), data
 
 
 def open_flow_matrix(cores: list[str] | None = None, targets: list[str] | None = None) -> list[MatrixEntry]:
