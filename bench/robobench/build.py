@@ -22,7 +22,7 @@ from robobench.parsers.detect import parse_file, report_files
 from robobench.records import Record
 from robobench.taxonomy import family_of
 from robobench.toolchain.environment import find_program
-from robobench.toolchain.launcher import NEXTPNR_REPORT, STAGES
+from robobench.toolchain.launcher import NEXTPNR_REPORT, STAGES, STAGES_VARIABLE
 from robobench.toolchain.yosys import STAT_JSON
 
 ARCH_FAMILY = {"ecp5": "ECP5", "ice40": "iCE40"}  # synthesis-only targets name no part, only an arch
@@ -146,6 +146,6 @@ def run_build(spec: BuildSpec, env: Mapping[str, str]) -> BuildOutcome:
                "--work-root", str(spec.work_root), spec.vlnv]
     start = time.monotonic()
     with log.open("w") as stream:
-        returncode = subprocess.call(command, env=dict(env), stdout=stream, stderr=subprocess.STDOUT,
-                                     cwd=REPOSITORY)
+        returncode = subprocess.call(command, env={**env, STAGES_VARIABLE: str(work_root / STAGES)}, stdout=stream,
+                                     stderr=subprocess.STDOUT, cwd=REPOSITORY)
     return finished(spec, returncode, time.monotonic() - start, log)

@@ -7,8 +7,9 @@ edalize's Makefiles call ``$(EDALIZE_LAUNCHER) [env K=V ...] TOOL ARGS...``. Thi
   ``--report nextpnr_report.json`` added to nextpnr so every build leaves a machine-readable report;
 - anything else (verilator, make, vendor tools): run as given, found on PATH.
 
-Each command's wall time, peak memory (the operating system's rusage of its processes) and exit status are
-appended to ``stages.jsonl`` in the build directory: one line per stage (synthesis, place and route, bitstream).
+When ``ROBOBENCH_STAGES`` names a file (``robobench run`` sets it to ``stages.jsonl`` in the build directory),
+each command's wall time, peak memory (the operating system's rusage of its processes) and exit status are
+appended to it: one line per stage (synthesis, place and route, bitstream).
 """
 
 from __future__ import annotations
@@ -32,6 +33,7 @@ YOWASP_TOOLS = frozenset({
 })
 NEXTPNR_REPORT = "nextpnr_report.json"
 STAGES = "stages.jsonl"
+STAGES_VARIABLE = "ROBOBENCH_STAGES"
 
 
 def split_env_prefix(argv: Sequence[str]) -> tuple[dict[str, str], list[str]]:
@@ -70,14 +72,15 @@ def main(argv: Sequence[str]) -> int:
     except RobobenchError as error:
         print(f"robobench: {error}", file=sys.stderr)
         status = 2
-    record_stage(tool, time.monotonic() - start, status)
+    if env.get(STAGES_VARIABLE):
+        record_stage(env[STAGES_VARIABLE], tool, time.monotonic() - start, status)
     return status
 
 
-def record_stage(tool: str, seconds: float, status: int) -> None:
+def record_stage(path: str, tool: str, seconds: float, status: int) -> None:
     """Append this stage's measurements; ru_maxrss of the children is the largest one's peak, in KiB on Linux."""
     peak_kib = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     line = {"stage": tool, "seconds": round(seconds, 3), "peak_memory_mb": round(peak_kib / 1024, 1),
             "exit": status}
-    with open(STAGES, "a") as stages:
+    with open(path, "a") as stages:
         stages.write(json.dumps(line) + "\n")
