@@ -107,8 +107,9 @@ def command_run(args: argparse.Namespace) -> int:
     if not (args.core or args.target or args.toolchain or args.family or args.changed_since):
         write_atomically(REPOSITORY / "cores" / "README.md", cores_table.render(table))  # the whole library
         update_readme(REPOSITORY / "README.md", goals_text)
-    tables = write_tables(latest_runs(store), args.reports / "tables")
-    write_plots(latest_runs(store), store, args.reports / "plots")
+    latest = latest_runs(store)
+    tables = write_tables(latest, args.reports / "tables")
+    write_plots(latest, store, args.reports / "plots")
     page = write_report(table, args.reports / "plots", args.reports / "baseline", args.reports / REPORT_NAME)
     print(f"wrote {csv_path}, {md_path}, {goals_path}, {len(tables)} paper tables in {args.reports / 'tables'}, "
           f"the plots in {args.reports / 'plots'} and {page}; added {len(table)} rows to {args.store}",
@@ -116,11 +117,16 @@ def command_run(args: argparse.Namespace) -> int:
     return 1 if failed else 0
 
 
+def read_results(path: Path) -> pd.DataFrame:
+    """A results table that `robobench run` wrote, or a clear error."""
+    if not path.exists():
+        raise RobobenchError(f"{path}: no results table; `robobench run` writes it")
+    return pd.read_csv(path)
+
+
 def command_regress(args: argparse.Namespace) -> int:
     baseline_csv = args.baseline / "results.csv"
-    if not args.results.exists():
-        raise RobobenchError(f"{args.results}: no results table; `robobench run` writes it")
-    current = pd.read_csv(args.results)
+    current = read_results(args.results)
     if args.update_baseline:
         write_atomically(baseline_csv, current.to_csv(index=False))
         print(f"baseline updated: {baseline_csv} ({len(current)} rows)")
@@ -159,9 +165,7 @@ def command_tables(args: argparse.Namespace) -> int:
 
 
 def command_report(args: argparse.Namespace) -> int:
-    if not args.results.exists():
-        raise RobobenchError(f"{args.results}: no results table; `robobench run` writes it")
-    results = pd.read_csv(args.results)
+    results = read_results(args.results)
     store = load_store(args.store)
     try:
         write_plots(results, store if not store.empty else results, args.reports / "plots", tuple(args.compare))
@@ -175,9 +179,7 @@ def command_report(args: argparse.Namespace) -> int:
 
 
 def command_goals(args: argparse.Namespace) -> int:
-    if not args.results.exists():
-        raise RobobenchError(f"{args.results}: no results table; `robobench run` writes it")
-    path, text = write_goals(pd.read_csv(args.results), args.reports)
+    path, text = write_goals(read_results(args.results), args.reports)
     print(text, end="")
     print(f"wrote {path}")
     return 0

@@ -15,10 +15,9 @@ from pathlib import Path
 
 import pandas as pd
 
-from robobench.cores import REPOSITORY
 from robobench.fileio import write_atomically
+from robobench.tables import PUBLISHED, slices_of
 
-PUBLISHED = REPOSITORY / "reports" / "paper" / "resource_tables.csv"
 GOALS_NAME = "goals.md"
 
 
@@ -46,10 +45,9 @@ LIMITS = [
 ]
 
 
-def _published(table: int, resource: str, design: str) -> float | None:
-    if not PUBLISHED.exists():
+def _published(rows: pd.DataFrame, table: int, resource: str, design: str) -> float | None:
+    if rows.empty:
         return None
-    rows = pd.read_csv(PUBLISHED)
     hit = rows[(rows["table"] == table) & (rows["resource"] == resource) & (rows["app"] == design)]
     return float(hit["used"].iloc[0]) if len(hit) else None
 
@@ -59,7 +57,7 @@ def _measured(results: pd.DataFrame, design: str, target: str, metric: str) -> f
                    & results["tool"].astype(str).str.startswith("nextpnr")]
     if metric == "slices":
         comb = rows[rows["native_name"] == "TRELLIS_COMB"]["used"]
-        return float(math.ceil(comb.iloc[0] / 2)) if len(comb) else None
+        return float(slices_of(comb.iloc[0])) if len(comb) else None
     used = rows[rows["native_name"] == metric]["used"]
     return float(used.iloc[0]) if len(used) else None
 
@@ -76,9 +74,10 @@ def _verdict(measured: float | None, goal: float, at_least: bool = False) -> str
 def goal_table(results: pd.DataFrame) -> pd.DataFrame:
     """One row per goal: design, target, metric, measured, goal, published, ratio (measured / published), verdict."""
     rows = []
+    paper = pd.read_csv(PUBLISHED) if PUBLISHED.exists() else pd.DataFrame()
     for limit in LIMITS:
         measured = _measured(results, limit.design, limit.target, limit.metric)
-        published = _published(*limit.published, limit.design) if limit.published else None
+        published = _published(paper, *limit.published, limit.design) if limit.published else None
         rows.append({"design": limit.design, "target": limit.target, "metric": limit.metric,
                      "measured": measured, "goal": f"<= {limit.limit:g} ({limit.why})", "published": published,
                      "ratio": round(measured / published, 2) if measured is not None and published else None,

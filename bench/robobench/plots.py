@@ -14,8 +14,7 @@ import matplotlib.pyplot as plt
 import pandas as pd
 
 from robobench.fileio import write_atomically
-from robobench.goals import PUBLISHED
-from robobench.tables import APPS, TABLES, long_table
+from robobench.tables import APPS, PUBLISHED, TABLES, long_table
 
 TREND_METRICS = (("TRELLIS_COMB", "ECP5 LUT4"), ("DP16KD", "ECP5 DP16KD"), ("ICESTORM_LC", "iCE40 logic cells"))
 

@@ -13,8 +13,8 @@ import pandas as pd
 
 from robobench import regress
 from robobench.fileio import write_atomically
-from robobench.goals import PUBLISHED, goal_table
-from robobench.tables import TABLES, TEMPLATES, long_table, render
+from robobench.goals import goal_table
+from robobench.tables import PUBLISHED, TABLES, TEMPLATES, long_table, render
 
 REPORT_NAME = "report.html"
 CHROMIUM = ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable")

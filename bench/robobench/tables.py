@@ -15,9 +15,10 @@ from pathlib import Path
 import jinja2
 import pandas as pd
 
+from robobench.cores import REPOSITORY
 from robobench.fileio import write_atomically
-from robobench.goals import PUBLISHED
 
+PUBLISHED = REPOSITORY / "reports" / "paper" / "resource_tables.csv"  # the paper's Tables 1 to 4, as data
 APPS = ("follower_1cam", "follower_2cam", "tracker_3cam")
 FORMATS = ("md", "html", "tex")
 TEMPLATES = jinja2.Environment(loader=jinja2.PackageLoader("robobench", "templates"), autoescape=False,
@@ -37,13 +38,17 @@ def native(tool_prefix: str, resource: str, unit: str) -> Selector:
     return select
 
 
+def slices_of(lut4: float) -> int:
+    """nextpnr 0.11 reports LUT4s (TRELLIS_COMB) and no SLICE count; a SLICE holds two: ceil(LUT4 / 2)."""
+    return math.ceil(lut4 / 2)
+
+
 def ecp5_slices(rows: pd.DataFrame) -> tuple[float, float | None] | None:
-    """nextpnr 0.11 reports LUT4s (TRELLIS_COMB), two to a SLICE: slices = ceil(LUT4 / 2)."""
     found = native("nextpnr-ecp5", "logic", "LUT4")(rows)
     if found is None:
         return None
     comb = rows[(rows["native_name"] == "TRELLIS_COMB")].iloc[0]
-    slices = math.ceil(found[0] / 2)
+    slices = slices_of(found[0])
     return float(slices), round(100 * slices / (float(comb["available"]) / 2), 2) if comb["available"] else None
 
 

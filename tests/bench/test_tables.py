@@ -10,11 +10,10 @@ import pytest
 
 from conftest import FIXTURES
 from robobench.cores import REPOSITORY
-from robobench.goals import PUBLISHED
 from robobench.parsers.detect import parse_file
 from robobench.results import provenance, tidy
 from robobench.store import latest_runs
-from robobench.tables import TABLES, long_table, render, write_tables
+from robobench.tables import PUBLISHED, TABLES, long_table, render, write_tables
 
 MRP = FIXTURES / "diamond" / "diamond3.13_lfe5u85f_sdr_hls_top_impl.mrp"
 
