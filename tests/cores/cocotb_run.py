@@ -18,7 +18,8 @@ def run_cocotb(vlnv: str, toplevel: str, test_module: str, parameters: Mapping[s
                extra_env: Mapping[str, str] | None = None, testcase: str | None = None,
                extra_sources: Sequence[Path] = (), plusargs: Sequence[str] = ()) -> None:
     """Fail the calling pytest test if any cocotb test in ``test_module`` fails. The bench sees each parameter
-    as the environment variable ``PARAM_<NAME>``; ``extra_sources`` (a test-side top level) go after the core's."""
+    as the environment variable ``PARAM_<NAME>`` (bench_parameters.param reads it); ``extra_sources`` (a
+    test-side top level) go after the core's."""
     tag = "_".join(f"{name}{value}" for name, value in sorted(parameters.items())) or "default"
     build_dir = SIM_BUILD / toplevel / tag
     runner = get_runner("verilator")

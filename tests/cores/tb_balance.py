@@ -4,21 +4,16 @@ tilt trace against models/control.pd_law)."""
 
 from __future__ import annotations
 
-import os
 import random
 
 import cocotb
+from bench_parameters import param
 from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, FallingEdge, ReadOnly, RisingEdge, Timer
 from serial_line import send_byte
 
 from models.control import pd_law
 from models.imu_serial import balancing_trace
-
-
-def param(name: str, default: int) -> int:
-    return int(os.environ.get(f"PARAM_{name}", default))
-
 
 CLK_HZ = param("CLK_HZ", 12_000_000)
 BAUD = param("BAUD", 115_200)

@@ -3,18 +3,14 @@ every proximity x centroid pattern, random result sequences with losses, and res
 
 from __future__ import annotations
 
-import os
 import random
 
 import cocotb
+from bench_parameters import param
 from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, FallingEdge, ReadOnly, RisingEdge
 
 from models.control import MotorController, ServoPan
-
-
-def param(name: str, default: int) -> int:
-    return int(os.environ.get(f"PARAM_{name}", default))
 
 
 async def start(dut) -> None:
