@@ -16,18 +16,18 @@ from robobench.schema import BUILDS, read_table
 from robobench.taxonomy import GOWIN
 
 FIXTURES = Path(__file__).parents[1] / "fixtures" / "reports" / "nextpnr"
-# A frame buffer of 12-bit pixels addressed by two counters, read out to one LED: 640x480 / SCALE squared.
+# A frame buffer of 12-bit pixels, 640x480 / SCALE squared, each read as it is rewritten (one address counter:
+# the fewer long nets, the sooner nextpnr routes the frame that fits), read out to one LED.
 RTL = """module frame_hog #(parameter integer SCALE = 2) (input wire clk, output wire [5:0] led);
     localparam integer DEPTH = (640 / SCALE) * (480 / SCALE);
     localparam integer AW = $clog2(DEPTH);
     reg [11:0] frame [0:DEPTH - 1];
-    reg [AW-1:0] wr = 0, rd = 0;
+    reg [AW-1:0] at = 0;
     reg [11:0] q = 0;
     always @(posedge clk) begin
-        wr <= wr == DEPTH - 1 ? 0 : wr + 1'b1;
-        rd <= rd == 0 ? DEPTH - 1 : rd - 1'b1;
-        frame[wr] <= wr[11:0] ^ wr[AW-1:AW-12];
-        q <= frame[rd];
+        at <= at == DEPTH - 1 ? 0 : at + 1'b1;
+        q <= frame[at];
+        frame[at] <= at[11:0] ^ at[AW-1:AW-12];
     end
     assign led = {5'b0, ^q};
 endmodule

@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-"""End to end through unmodified fusesoc/edalize and the adapter: bitstreams and reports on both boards."""
+"""End to end through unmodified fusesoc/edalize and the adapter: bitstreams and reports on the three open boards."""
 
 from __future__ import annotations
 
@@ -19,7 +19,6 @@ DEMO = "fpga-robotics:demo:pwm_leds"
 @pytest.mark.parametrize(("target", "part", "logic", "bitstream"), [
     ("ulx3s", "LFE5U-85F-6BG381C", "TRELLIS_COMB", ".bit"),
     ("alhambra2", "iCE40HX4K-TQ144", "ICESTORM_LC", ".bin"),
-    ("tangnano20k", "GW2AR-LV18QN88C8/I7", "LUT4", ".fs"),
 ])
 def test_demo_builds_on_each_open_board(target: str, part: str, logic: str, bitstream: str) -> None:
     spec = load_spec(DEMO, target, build_root=BUILD_ROOT)
@@ -56,8 +55,13 @@ def test_the_gowin_build_counts_in_the_families_units() -> None:
     """The Tang Nano 20K's GW2AR-18 as its data sheet rates it: 20736 LUT4, 15552 FF, 46 BSRAM; six LEDs and the
     clock are its seven IOBs, and the clock nextpnr names by an inner net is the design's clk port."""
     spec = load_spec(DEMO, "tangnano20k", build_root=BUILD_ROOT)
+    assert spec.part == "GW2AR-LV18QN88C8/I7"
     outcome = run_build(spec, tool_environment())
     assert outcome.returncode == 0, outcome.log.read_text()[-3000:]
+    assert outcome.bitstream is not None and outcome.bitstream.suffix == ".fs"
+    assert outcome.bitstream.stat().st_size > 10_000
+    (fmax,) = [r for r in outcome.records if r.resource == "fmax_mhz"]
+    assert fmax.clock == "clk" and fmax.met
     placed = {r.native_name: r for r in outcome.records if r.tool == "nextpnr-himbaechel-gowin"}
     assert (placed["LUT4"].resource, placed["LUT4"].unit, placed["LUT4"].available) == ("logic", "LUT4", 20736)
     assert (placed["DFF"].resource, placed["DFF"].unit, placed["DFF"].available) == ("ff", "FF", 15552)
