@@ -13,6 +13,7 @@ the iCE40HX4K the part as sold is the bound (3520 logic cells, 20 EBR), not the 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -41,16 +42,26 @@ class Goal:
     published: tuple[int, str] | None = None
 
 
+DP16KD_BITS = 18 * 1024  # an ECP5 block RAM's bits, the parity bits included (its 9-, 18- and 36-bit modes)
+
+
 @dataclass(frozen=True)
 class CameraApp:
-    """A camera app on the ULX3S and the block RAM of its frame buffers: one 12-bit buffer per camera, in the
-    DP16KD blocks yosys maps it to (320x240: 57; 160x120: 15 a camera)."""
+    """A camera app on the ULX3S: its cameras and frame size. Its block RAM bound is the physical limit, one
+    12-bit buffer per camera in whole DP16KD blocks: 320x240 is 921,600 bits, 50 blocks; 160x120 is 12.5, so 13."""
 
     design: str
-    buffer_blocks: int
+    cameras: int
+    width: int
+    height: int
+
+    @property
+    def buffer_blocks(self) -> int:
+        return self.cameras * math.ceil(self.width * self.height * 12 / DP16KD_BITS)
 
 
-CAMERA_APPS = (CameraApp("follower_1cam", 57), CameraApp("follower_2cam", 30), CameraApp("tracker_3cam", 45))
+CAMERA_APPS = (CameraApp("follower_1cam", 1, 320, 240), CameraApp("follower_2cam", 2, 160, 120),
+               CameraApp("tracker_3cam", 3, 160, 120))
 HX4K_AS_SOLD = (("ICESTORM_LC", ("logic", "LC"), 3520), ("ICESTORM_RAM", ("bram", "RAM4K"), 20))
 DOES_MORE = "; the library's apps also hold the GoPiGo3 sequencer and the motor law"
 BRAM = first_count("nextpnr-ecp5", "bram", "DP16KD")
@@ -62,7 +73,8 @@ def goals(published: pd.DataFrame) -> list[Goal]:
     found = []
     for app in CAMERA_APPS:
         found += [
-            Goal(app.design, "ulx3s", "DP16KD", BRAM, app.buffer_blocks, "<=", "one 12-bit buffer per camera",
+            Goal(app.design, "ulx3s", "DP16KD", BRAM, app.buffer_blocks, "<=",
+                 "the physical limit: one 12-bit buffer per camera in whole 18-Kbit blocks",
                  (1, "RAM16K")),
             Goal(app.design, "ulx3s_paper", "DP16KD (paper architecture)", BRAM,
                  _published(published, 1, "RAM16K", app.design) or 0, "==",

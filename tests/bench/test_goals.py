@@ -23,7 +23,9 @@ def clock_row(design: str, clock: str, fmax: float, constraint: float, met: bool
 def test_goals_from_results() -> None:
     results = pd.DataFrame([
         count_row("follower_1cam", "ulx3s", "nextpnr-ecp5", "SLICE", "logic", "SLICE", 438),  # Diamond's 437 + 1
-        count_row("follower_1cam", "ulx3s", "nextpnr-ecp5", "DP16KD", "bram", "DP16KD", 57),
+        count_row("follower_1cam", "ulx3s", "nextpnr-ecp5", "DP16KD", "bram", "DP16KD", 50),
+        count_row("follower_2cam", "ulx3s", "nextpnr-ecp5", "DP16KD", "bram", "DP16KD", 30),
+        count_row("tracker_3cam", "ulx3s", "nextpnr-ecp5", "DP16KD", "bram", "DP16KD", 39),
         count_row("follower_1cam", "ulx3s_paper", "nextpnr-ecp5", "DP16KD", "bram", "DP16KD", 114),
         count_row("follower_2cam", "ulx3s_paper", "nextpnr-ecp5", "DP16KD", "bram", "DP16KD", 62),
         count_row("follower_1cam", "ulx3s", "yosys", "LUT4", "logic", "LUT4", 1000),
@@ -36,7 +38,9 @@ def test_goals_from_results() -> None:
     table = goal_table(results)
     goals = table.set_index(["design", "target", "metric"])["verdict"]
     assert goals[("follower_1cam", "ulx3s", "SLICE, packed")] == "missed by 1 (0 %)"
-    assert goals[("follower_1cam", "ulx3s", "DP16KD")] == "met"
+    assert goals[("follower_1cam", "ulx3s", "DP16KD")] == "met"  # 921,600 bits: 50 blocks of 18,432
+    assert goals[("follower_2cam", "ulx3s", "DP16KD")] == "missed by 4 (15 %)"  # 2 x ceil(12.5) = 26
+    assert goals[("tracker_3cam", "ulx3s", "DP16KD")] == "met"  # 3 x 13
     assert goals[("follower_1cam", "ulx3s_paper", "DP16KD (paper architecture)")] == "met"
     assert goals[("follower_2cam", "ulx3s_paper", "DP16KD (paper architecture)")] == "differs by +2"
     assert goals[("follower_1cam", "ulx3s", "yosys cells")] == "met"
@@ -46,6 +50,6 @@ def test_goals_from_results() -> None:
     assert goals[("follower_1cam", "ulx3s", "Fmax pclk")].startswith("missed by 0.1")
     assert goals[("follower_2cam", "ulx3s", "Fmax sys")].startswith("timing not met")
     ratio = table[(table["design"] == "follower_1cam") & (table["metric"] == "DP16KD")]["ratio"].iloc[0]
-    assert ratio == 0.5  # 57 of the published 114
+    assert round(ratio, 2) == 0.44  # 50 of the published 114
     assert "| follower_1cam | ulx3s | SLICE, packed | 438 | <= 437 (Diamond's slices (Table 2), the same unit" \
         in render(table, "nextpnr-ecp5 0.11")

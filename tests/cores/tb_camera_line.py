@@ -10,11 +10,12 @@ from bench_parameters import param, setting
 from cocotb.clock import Clock
 from cocotb.triggers import FallingEdge, ReadOnly, RisingEdge, Timer
 
-from models import ov7670, scenes, vision
+from models import frame_address, ov7670, scenes, vision
 
 FORMAT = param("FORMAT")
 SRC_W, SRC_H, SCALE = param("SRC_WIDTH"), param("SRC_HEIGHT"), param("SCALE")
 PROCESSED_FRAME = param("PROCESSED_FRAME", 0)
+PIXELS_PER_WORD = param("PIXELS_PER_WORD", frame_address.per_word_default(PROCESSED_FRAME))
 SCENES = int(setting("SCENES", "0"))
 SEED = int(setting("SEED", "7"))
 WIDTH, HEIGHT = SRC_W // SCALE, SRC_H // SCALE
@@ -57,12 +58,13 @@ class Bench:
         await Timer(2000, unit="ns")  # the select crosses into pclk before the next frame
 
     async def read_frame(self) -> np.ndarray:
-        """The frame buffer's content through its read port, as (H, W) 12-bit words."""
+        """The frame buffer's content through its read port, pixel by pixel at the addresses of the buffer's
+        format, as (H, W) 12-bit words."""
         dut = self.dut
         words = []
         await FallingEdge(dut.sys_clk)
-        for address in range(WIDTH * HEIGHT):
-            dut.rd_addr.value = address
+        for pixel in range(WIDTH * HEIGHT):
+            dut.rd_addr.value = frame_address.address(pixel, PIXELS_PER_WORD)
             await RisingEdge(dut.sys_clk)  # the registered read: rd_data is this address's word after it
             await ReadOnly()
             words.append(int(dut.rd_data.value))
@@ -136,20 +138,23 @@ async def faults_stay_inside_the_frame(dut) -> None:
     rng = np.random.default_rng(SEED + 1)
     await bench.set_color(vision.COLORS["red"])
     a, b, c = (scenes.scene(rng, SRC_W, SRC_H, "red", "disc") for _ in range(3))
+    stored = frame_address.FrameBuffer(WIDTH, HEIGHT, PIXELS_PER_WORD)  # what the buffer must hold, by its rule
     await bench.camera.frame(a)
     await bench.settle()
+    stored.write_rows(downscaled(a))
     assert len(bench.results) == 1 and np.array_equal(await bench.read_frame(), downscaled(a))
     bench.results.clear()
 
-    cut = SRC_H // 2  # frame b stops half-way: rows from b above, a below, no result
+    cut = SRC_H // 2  # frame b stops half-way: rows from b above, a below (but for a cut word), no result
     await bench.camera.frame(b, lines=cut)
     await bench.settle()
-    expected = downscaled(a)
-    expected[: (cut + SCALE - 1) // SCALE] = downscaled(b)[: (cut + SCALE - 1) // SCALE]
+    stored.write_rows(downscaled(b), rows=(cut + SCALE - 1) // SCALE)
+    expected = stored.frame()
     assert bench.results == [] and np.array_equal(await bench.read_frame(), expected)
 
     await bench.camera.frame(c, extra_lines=SRC_H // 3)  # extra lines are dropped, not wrapped to row 0
     await bench.settle()
+    stored.write_rows(downscaled(c))
     assert len(bench.results) == 1 and np.array_equal(await bench.read_frame(), downscaled(c))
     bench.results.clear()
 
@@ -159,15 +164,20 @@ async def faults_stay_inside_the_frame(dut) -> None:
 
     await bench.camera.frame(b, line_bytes=2 * SRC_W + 2 * SCALE * 3)  # long lines: extra pixels dropped
     await bench.settle()
+    stored.write_rows(downscaled(b))
     assert np.array_equal(await bench.read_frame(), downscaled(b))
     assert bench.results == [vision.detect(vision.passes(vision.to_rgb444(b[::SCALE, ::SCALE]), 0b100))]
     bench.results.clear()
 
-    short = 2 * (SRC_W // 2)  # short lines (half the pixels): the left half is written where it belongs
+    short = 2 * (SRC_W // 2)  # short lines (half the pixels): the left half where it belongs, but for cut words
     await bench.camera.frame(a, line_bytes=short)
     await bench.settle()
-    expected = downscaled(b)
-    expected[:, : (SRC_W // 2 + SCALE - 1) // SCALE] = downscaled(a)[:, : (SRC_W // 2 + SCALE - 1) // SCALE]
+    half = (SRC_W // 2 + SCALE - 1) // SCALE
+    stored.write_rows(downscaled(a), columns=half)
+    expected = stored.frame()  # the model against the guarantee frame_buffer.v states:
+    assert np.array_equal(expected[:, half:], downscaled(b)[:, half:])  # nothing beyond the short lines, and
+    kept = np.count_nonzero(expected[:, :half] != downscaled(a)[:, :half], axis=1)  # at each end of a line's
+    assert (kept <= 2 * (PIXELS_PER_WORD - 1)).all()  # run at most P-1 pixels keep their old value
     assert bench.results == [] and np.array_equal(await bench.read_frame(), expected)
 
 

@@ -13,11 +13,12 @@ from bench_parameters import param, setting
 from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, FallingEdge
 
-from models import display
+from models import display, frame_address
 from models.scenes import scene
 from models.vision import COLORS, pack444, to_rgb444
 
-NCAM, WIDTH, HEIGHT, ZOOM_SHIFT, BPC = (param(n) for n in ("NCAM", "WIDTH", "HEIGHT", "ZOOM_SHIFT", "BPC"))
+NCAM, WIDTH, HEIGHT, ZOOM_SHIFT, BPC, PIXELS_PER_WORD = (
+    param(n) for n in ("NCAM", "WIDTH", "HEIGHT", "ZOOM_SHIFT", "BPC", "PIXELS_PER_WORD"))
 DUMP = Path(setting("DUMP"))
 FRAME = display.H_TOTAL * display.V_TOTAL
 
@@ -48,8 +49,9 @@ async def two_frames_timing_and_picture(dut) -> None:
     await ClockCycles(dut.clk, 3)
     for k, image in enumerate(buffers):  # load the frame buffers through their write ports
         words = pack444(image).ravel()
-        for address, word in enumerate(words):
+        for pixel, word in enumerate(words):  # in raster order, as a packed word's lanes must come
             await FallingEdge(dut.clk)
+            address = frame_address.address(pixel, PIXELS_PER_WORD)
             dut.wr_en.value, dut.wr_cam.value, dut.wr_addr.value, dut.wr_data.value = 1, k, address, int(word)
     await FallingEdge(dut.clk)
     dut.wr_en.value = 0

@@ -1,6 +1,8 @@
 # SPDX-License-Identifier: MIT
 """The vga core under Verilator with real frame buffers: three 160x120 cameras at 4 bits per color (the ULX3S
-trackers) and one 80x60 camera zoomed x4 at 2 bits (the Alhambra II follower)."""
+trackers) and one 80x60 camera zoomed x4 at 2 bits, both with three pixels a buffer word (the library's), and two
+160x120 cameras zoomed x2 with a pixel a word (the paper's architecture). Widths 160 and 80 are not multiples of
+three, so lines start mid-word."""
 
 import pytest
 from cocotb_run import BENCH_HDL, SIM_BUILD, run_cocotb
@@ -9,9 +11,10 @@ from robobench.cores import hdl_sources
 
 
 @pytest.mark.parametrize("parameters", [
-    {"NCAM": 3, "WIDTH": 160, "HEIGHT": 120, "ZOOM_SHIFT": 0, "BPC": 4},
-    {"NCAM": 1, "WIDTH": 80, "HEIGHT": 60, "ZOOM_SHIFT": 2, "BPC": 2},
-], ids=["3x160x120-4bit", "1x80x60-zoom4-2bit"])
+    {"NCAM": 3, "WIDTH": 160, "HEIGHT": 120, "ZOOM_SHIFT": 0, "BPC": 4, "PIXELS_PER_WORD": 3},
+    {"NCAM": 1, "WIDTH": 80, "HEIGHT": 60, "ZOOM_SHIFT": 2, "BPC": 2, "PIXELS_PER_WORD": 3},
+    {"NCAM": 2, "WIDTH": 160, "HEIGHT": 120, "ZOOM_SHIFT": 1, "BPC": 4, "PIXELS_PER_WORD": 1},
+], ids=["3x160x120-4bit-packed", "1x80x60-zoom4-2bit-packed", "2x160x120-zoom2-pixel-words"])
 def test_vga(parameters: dict[str, int]) -> None:
     dump = SIM_BUILD / "vga_bench" / "_".join(f"{k}{v}" for k, v in sorted(parameters.items())) / "screen.txt"
     dump.parent.mkdir(parents=True, exist_ok=True)

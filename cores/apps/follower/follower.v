@@ -21,8 +21,10 @@
 // SERVO_DIRECTION, SEARCH_US (servo_pan), SCK_HZ (gopigo3_spi), DISPLAY (0: no VGA), BPC, ZOOM_SHIFT (vga),
 // BUTTONS (width of btn), COLOR_BUTTON, VIEW_BUTTON, BUTTON_HZ, POWERUP_CYCLES (before the camera is configured),
 // PROCESSED_FRAME (1: the paper's architecture, a second, processed frame buffer per camera that the filtered view
-// shows; 0, the library's own: the filtered view is computed at read-out from the one buffer).
+// shows; 0, the library's own: the filtered view is computed at read-out from the one buffer), PIXELS_PER_WORD
+// (frame_buffer's packing: by default 1 with the paper's architecture, as the published designs, else 3).
 `default_nettype none
+`include "frame_address.vh"
 
 module follower #(
     parameter integer FRONT           = 1,
@@ -52,6 +54,7 @@ module follower #(
     parameter integer BUTTON_HZ       = 100,
     parameter integer POWERUP_CYCLES  = CLK_HZ / 1000,
     parameter integer PROCESSED_FRAME = 0,
+    parameter integer PIXELS_PER_WORD = (PROCESSED_FRAME != 0) ? 1 : 3,
     localparam integer NCAM = FRONT + REAR
 ) (
     input  wire              clk,
@@ -76,7 +79,7 @@ module follower #(
 
     localparam integer WIDTH  = SRC_WIDTH / SCALE;
     localparam integer HEIGHT = SRC_HEIGHT / SCALE;
-    localparam integer AW     = $clog2(WIDTH * HEIGHT);
+    localparam integer AW     = `FRAME_ADDRESS_BITS(WIDTH * HEIGHT, PIXELS_PER_WORD);
     localparam integer CW     = $clog2(WIDTH * HEIGHT + 1);
     localparam integer BW     = $clog2(((WIDTH + 7) / 8) * HEIGHT + 1);
 
@@ -146,7 +149,7 @@ module follower #(
             wire [CW-1:0] unused_count;
             camera_line #(
                 .FORMAT(FORMAT), .SRC_WIDTH(SRC_WIDTH), .SRC_HEIGHT(SRC_HEIGHT), .SCALE(SCALE),
-                .PROCESSED_FRAME(PROCESSED_FRAME)
+                .PROCESSED_FRAME(PROCESSED_FRAME), .PIXELS_PER_WORD(PIXELS_PER_WORD)
             ) line (
                 .pclk(cam_pclk[k]), .pclk_rst(pclk_reset[1]), .vsync(cam_vsync[k]), .href(cam_href[k]),
                 .d(cam_d[8*k +: 8]), .sys_clk(sys_clk), .sys_rst(rst), .color(colors[3*k +: 3]),
@@ -214,7 +217,10 @@ module follower #(
             wire unused_active;
             // With the processed frame the camera lines return the filtered view; without, vga filters at read-out.
             wire [NCAM-1:0] filter_at_readout = (PROCESSED_FRAME != 0) ? {NCAM{1'b0}} : {NCAM{filtered}};
-            vga #(.NCAM(NCAM), .WIDTH(WIDTH), .HEIGHT(HEIGHT), .ZOOM_SHIFT(ZOOM_SHIFT), .BPC(BPC)) display (
+            vga #(
+                .NCAM(NCAM), .WIDTH(WIDTH), .HEIGHT(HEIGHT), .PIXELS_PER_WORD(PIXELS_PER_WORD),
+                .ZOOM_SHIFT(ZOOM_SHIFT), .BPC(BPC)
+            ) display (
                 .clk(sys_clk), .rst(rst), .filtered(filter_at_readout), .color(colors), .centroid(centroid),
                 .proximity(proximity), .rd_addr(rd_addr), .rd_data(rd_data), .vga_r(vga_r), .vga_g(vga_g),
                 .vga_b(vga_b), .hsync(vga_hs), .vsync(vga_vs), .active(unused_active)

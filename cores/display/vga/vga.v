@@ -10,25 +10,30 @@
 //                               bit j is set (bit 0 leftmost, as the detection's bins).
 //   proximity bar               y = H+32 .. H+47: under camera k, green from its left edge for proximity * W/8 pixels.
 //   everything else             black.
-// The frame buffers' read ports share rd_addr (y' * WIDTH + x' of the camera being drawn, x' and y' in buffer
-// pixels) and return their words on rd_data one clock later (frame_buffer's registered read); they are read
-// in this module's clock domain. Colors are RGB444 cut to the top BPC bits per channel (4 for the ULX3S's
+// The frame buffers' read ports share rd_addr (pixel y' * WIDTH + x' of the camera being drawn, x' and y' in
+// buffer pixels, in frame_buffer's address format for PIXELS_PER_WORD) and return their pixels on rd_data one
+// clock later (frame_buffer's registered read); they are read in this module's clock domain. The address is
+// counted, not computed: it restarts at the line's first address at each camera's left edge and advances one
+// pixel every 2**ZOOM_SHIFT screen pixels, so there is neither a multiplier nor a divider by PIXELS_PER_WORD. Colors are RGB444 cut to the top BPC bits per channel (4 for the ULX3S's
 // VGA PMOD, 2 for the Alhambra II's). Outputs are registered; the picture and the syncs leave aligned, three
 // clocks after vga_timing's counters. Requires NCAM * W <= 640, H + 48 <= 480 and W a multiple of 8.
 //
-// Parameters: NCAM (1 .. 3), WIDTH, HEIGHT (frame buffer size), ZOOM_SHIFT, BPC, HIGH, LOW (pixel_pass).
+// Parameters: NCAM (1 .. 3), WIDTH, HEIGHT, PIXELS_PER_WORD (the frame buffers'), ZOOM_SHIFT, BPC, HIGH, LOW
+// (pixel_pass).
 // Reset (synchronous): outputs black, syncs inactive, timing restarts.
 `default_nettype none
+`include "frame_address.vh"
 
 module vga #(
     parameter integer NCAM       = 1,
     parameter integer WIDTH      = 160,
     parameter integer HEIGHT     = 120,
+    parameter integer PIXELS_PER_WORD = 3,
     parameter integer ZOOM_SHIFT = 0,
     parameter integer BPC        = 4,
     parameter integer HIGH       = 10,
     parameter integer LOW        = 5,
-    localparam integer AW = $clog2(WIDTH * HEIGHT)
+    localparam integer AW = `FRAME_ADDRESS_BITS(WIDTH * HEIGHT, PIXELS_PER_WORD)
 ) (
     input  wire                 clk,
     input  wire                 rst,
@@ -85,10 +90,22 @@ module vga #(
         end
     end
     wire in_column = t_active && ({30'd0, camera} < NCAM) && (local_x < W10);
-    wire [9:0] buffer_x = local_x >> ZOOM_SHIFT;
-    wire [9:0] buffer_y = y >> ZOOM_SHIFT;
-    // AW >= 10 for any frame of at least 32x32 pixels
-    wire [AW-1:0] address = {{(AW - 10){1'b0}}, buffer_y} * WIDTH[AW-1:0] + {{(AW - 10){1'b0}}, buffer_x};
+
+    // The buffer address: line_base is the address of (0, y >> ZOOM_SHIFT), set during the horizontal blanking
+    // before the line (every column ends by x = 640); the read address starts there at local_x = 0.
+    localparam integer ZOOM_MASK_I = (1 << ZOOM_SHIFT) - 1;
+    localparam [9:0] ZOOM_MASK = ZOOM_MASK_I[9:0];
+    reg  [AW-1:0] line_base;
+    wire [AW-1:0] next_pixel, next_line;
+    pixel_advance #(.PIXELS_PER_WORD(PIXELS_PER_WORD), .AW(AW), .STEP(1)) pixel_step (
+        .address(rd_addr), .advanced(next_pixel)
+    );
+    pixel_advance #(.PIXELS_PER_WORD(PIXELS_PER_WORD), .AW(AW), .STEP(WIDTH)) line_step (
+        .address(line_base), .advanced(next_line)
+    );
+    wire       blanking_starts = x == 10'd640;
+    wire       last_line = y == 10'd524;  // vga_timing's 525 lines: the next line is line 0
+    wire [9:0] next_y = y + 10'd1;
 
     localparam [1:0] BLACK = 2'd0, IMAGE = 2'd1, CENTROID = 2'd2, PROXIMITY = 2'd3;
     reg [1:0] area1, area2;
@@ -98,13 +115,19 @@ module vga #(
 
     always @(posedge clk) begin
         if (rst) begin
-            rd_addr <= {AW{1'b0}};
-            area1   <= BLACK;
+            rd_addr   <= {AW{1'b0}};
+            line_base <= {AW{1'b0}};
+            area1     <= BLACK;
             camera1 <= 2'd0;
             x1      <= 10'd0;
             sync1   <= 3'b011;
         end else begin
-            rd_addr <= address[AW-1:0];
+            if (local_x == 10'd0) rd_addr <= line_base;
+            else if ((local_x & ZOOM_MASK) == 10'd0) rd_addr <= next_pixel;
+            if (blanking_starts) begin
+                if (last_line) line_base <= {AW{1'b0}};
+                else if ((next_y & ZOOM_MASK) == 10'd0) line_base <= next_line;
+            end
             camera1 <= camera;
             x1      <= local_x;
             sync1   <= {t_active, t_hsync, t_vsync};

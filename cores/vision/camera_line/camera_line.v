@@ -6,7 +6,8 @@
 // when it passes pixel_pass for the selected color, else black; rd_data reads it while show_processed is high,
 // the original otherwise. The library's own configuration (0) needs none, and ignores show_processed: the
 // display computes that view from the original at read-out. The option exists to compare toolchains on the
-// paper's architecture.
+// paper's architecture, and stores a pixel a word as the published designs do (PIXELS_PER_WORD defaults to 1 with
+// it, to 3 without: frame_buffer packs three 12-bit pixels a 36-bit word, which fills the block RAM).
 //
 // Clock domains: capture, detection and the frame buffer's write port run on the camera's pclk; the
 // frame buffer's read port, the color select and the results are in the system domain (sys_clk). The
@@ -14,9 +15,11 @@
 // may see the old color); the results cross through pulse_data_sync, as they hold for a whole frame.
 //
 // Parameters: FORMAT, SRC_WIDTH, SRC_HEIGHT, SCALE (ov7670_capture); HIGH, LOW, PROX_T1..T7,
-// CENTER_SHIFT (color_detect); PROCESSED_FRAME (0 or 1). The frame is SRC_WIDTH/SCALE x SRC_HEIGHT/SCALE.
+// CENTER_SHIFT (color_detect); PROCESSED_FRAME (0 or 1); PIXELS_PER_WORD (frame_buffer; rd_addr is in its format).
+// The frame is SRC_WIDTH/SCALE x SRC_HEIGHT/SCALE.
 // Resets: pclk_rst (synchronous to pclk) for capture and detection, sys_rst for the system side.
 `default_nettype none
+`include "frame_address.vh"
 
 module camera_line #(
     parameter integer FORMAT       = 1,
@@ -34,9 +37,10 @@ module camera_line #(
     parameter integer PROX_T7      = 64 * PROX_T1,
     parameter integer CENTER_SHIFT = 3,
     parameter integer PROCESSED_FRAME = 0,
+    parameter integer PIXELS_PER_WORD = (PROCESSED_FRAME != 0) ? 1 : 3,
     localparam integer WIDTH  = SRC_WIDTH / SCALE,
     localparam integer HEIGHT = SRC_HEIGHT / SCALE,
-    localparam integer AW     = $clog2(WIDTH * HEIGHT),
+    localparam integer AW     = `FRAME_ADDRESS_BITS(WIDTH * HEIGHT, PIXELS_PER_WORD),
     localparam integer CW     = $clog2(WIDTH * HEIGHT + 1),
     localparam integer BW     = $clog2(((WIDTH + 7) / 8) * HEIGHT + 1)
 ) (
@@ -69,7 +73,8 @@ module camera_line #(
     wire [AW-1:0] pix_addr;
 
     ov7670_capture #(
-        .FORMAT(FORMAT), .SRC_WIDTH(SRC_WIDTH), .SRC_HEIGHT(SRC_HEIGHT), .SCALE(SCALE)
+        .FORMAT(FORMAT), .SRC_WIDTH(SRC_WIDTH), .SRC_HEIGHT(SRC_HEIGHT), .SCALE(SCALE),
+        .PIXELS_PER_WORD(PIXELS_PER_WORD)
     ) capture (
         .pclk(pclk), .rst(pclk_rst), .vsync(vsync), .href(href), .d(d),
         .pix_valid(pix_valid), .pix_x(pix_x), .pix_y(pix_y), .pix_rgb(pix_rgb),
@@ -77,7 +82,7 @@ module camera_line #(
     );
 
     wire [11:0] original;
-    frame_buffer #(.WIDTH(WIDTH), .HEIGHT(HEIGHT), .BITS(12)) buffer (
+    frame_buffer #(.WIDTH(WIDTH), .HEIGHT(HEIGHT), .BITS(12), .PIXELS_PER_WORD(PIXELS_PER_WORD)) buffer (
         .wr_clk(pclk), .wr_en(pix_valid), .wr_addr(pix_addr), .wr_data(pix_rgb),
         .rd_clk(sys_clk), .rd_addr(rd_addr), .rd_data(original)
     );
@@ -115,7 +120,7 @@ module camera_line #(
             wire        passes;
             wire [11:0] word;
             pixel_pass #(.HIGH(HIGH), .LOW(LOW)) rule (.rgb(pix_rgb), .color(color_pclk), .pass(passes));
-            frame_buffer #(.WIDTH(WIDTH), .HEIGHT(HEIGHT), .BITS(12)) buffer (
+            frame_buffer #(.WIDTH(WIDTH), .HEIGHT(HEIGHT), .BITS(12), .PIXELS_PER_WORD(PIXELS_PER_WORD)) buffer (
                 .wr_clk(pclk), .wr_en(pix_valid), .wr_addr(pix_addr), .wr_data(passes ? pix_rgb : 12'h000),
                 .rd_clk(sys_clk), .rd_addr(rd_addr), .rd_data(word)
             );

@@ -13,26 +13,29 @@
 // line (SCALE 1, 2, 4 or 8: 640x480 -> 320x240, 160x120, 80x60).
 //
 // Outputs (registered): pix_valid with pix_x, pix_y, pix_rgb {r, g, b}, pix_sof on pixel (0, 0), pix_eof on
-// pixel (WIDTH-1, HEIGHT-1), and pix_addr = pix_y*WIDTH + pix_x for the frame buffer.
+// pixel (WIDTH-1, HEIGHT-1), and pix_addr, the pixel's frame-buffer address (pixel pix_y*WIDTH + pix_x in the
+// format of frame_address.vh with PIXELS_PER_WORD), counted along the line from the line's first address.
 // Robustness: nothing is emitted before the first VSYNC after reset; every VSYNC restarts the frame;
 // pixels beyond WIDTH or lines beyond HEIGHT are dropped and the counters saturate, so a frame cut short,
 // extra lines, long lines or a missing VSYNC never address outside the frame; the next VSYNC resynchronizes.
 //
-// Parameters: FORMAT, SRC_WIDTH, SRC_HEIGHT, SCALE (a power of two).
+// Parameters: FORMAT, SRC_WIDTH, SRC_HEIGHT, SCALE (a power of two), PIXELS_PER_WORD (frame_buffer's).
 // Reset (synchronous to pclk): waits for a VSYNC; outputs low.
 `default_nettype none
+`include "frame_address.vh"
 
 module ov7670_capture #(
     parameter integer FORMAT     = 1,
     parameter integer SRC_WIDTH  = 640,
     parameter integer SRC_HEIGHT = 480,
     parameter integer SCALE      = 2,
+    parameter integer PIXELS_PER_WORD = 3,
     localparam integer WIDTH  = SRC_WIDTH / SCALE,
     localparam integer HEIGHT = SRC_HEIGHT / SCALE,
     localparam integer SHIFT  = $clog2(SCALE),
     localparam integer XW     = $clog2(WIDTH),
     localparam integer YW     = $clog2(HEIGHT),
-    localparam integer AW     = $clog2(WIDTH * HEIGHT),
+    localparam integer AW     = `FRAME_ADDRESS_BITS(WIDTH * HEIGHT, PIXELS_PER_WORD),
     localparam integer SXW    = $clog2(SRC_WIDTH) + 1,   // one spare bit: counters saturate past the frame
     localparam integer SYW    = $clog2(SRC_HEIGHT) + 1
 ) (
@@ -74,7 +77,16 @@ module ov7670_capture #(
     reg [7:0]     first_byte;
     reg [SXW-1:0] src_x;
     reg [SYW-1:0] src_y;
-    reg [AW:0]    row_base;    // pix_y * WIDTH of the current kept line (one spare bit, saturating)
+    reg [AW:0]    row_base;    // address of (0, pix_y) of the current kept line (one spare bit past the frame)
+    reg [AW-1:0]  next_addr;   // address of the line's next kept pixel
+    wire [AW:0]   next_row;
+    wire [AW-1:0] after_next;
+    pixel_advance #(.PIXELS_PER_WORD(PIXELS_PER_WORD), .AW(AW + 1), .STEP(WIDTH)) row_step (
+        .address(row_base), .advanced(next_row)
+    );
+    pixel_advance #(.PIXELS_PER_WORD(PIXELS_PER_WORD), .AW(AW), .STEP(1)) pixel_step (
+        .address(next_addr), .advanced(after_next)
+    );
 
     wire [SXW-1:0] x_full = src_x >> SHIFT;
     wire [SYW-1:0] y_full = src_y >> SHIFT;
@@ -91,6 +103,7 @@ module ov7670_capture #(
             src_x       <= {SXW{1'b0}};
             src_y       <= {SYW{1'b0}};
             row_base    <= {(AW + 1){1'b0}};
+            next_addr   <= {AW{1'b0}};
             pix_valid   <= 1'b0;
             pix_x       <= {XW{1'b0}};
             pix_y       <= {YW{1'b0}};
@@ -113,6 +126,7 @@ module ov7670_capture #(
                     second_byte <= 1'b1;
                     first_byte  <= d_q;
                     src_x       <= {SXW{1'b0}};
+                    next_addr   <= row_base[AW-1:0];
                 end else if (!second_byte) begin
                     second_byte <= 1'b1;
                     first_byte  <= d_q;
@@ -127,12 +141,13 @@ module ov7670_capture #(
                         pix_sof   <= (x_full == 0) && (y_full == 0);
                         pix_eof   <= ({{(32 - SXW){1'b0}}, x_full} == WIDTH - 1) &&
                                      ({{(32 - SYW){1'b0}}, y_full} == HEIGHT - 1);
-                        pix_addr  <= row_base[AW-1:0] + {{(AW - SXW + 1){1'b0}}, x_full[SXW-2:0]};
+                        pix_addr  <= next_addr;  // kept pixels of a line are consecutive from x = 0
+                        next_addr <= after_next;
                     end
                 end
             end else if (href_prev) begin  // a line ends
                 if (src_y != SY_MAX) src_y <= src_y + 1'b1;
-                if (line_kept) row_base <= row_base + WIDTH[AW:0];
+                if (line_kept) row_base <= next_row;
             end
         end
     end

@@ -3,6 +3,7 @@
 // their write ports), with every pixel clock's output appended to a text file while `record` is high, so a
 // test can rebuild whole frames from the pins. Test-side only.
 `default_nettype none
+`include "frame_address.vh"
 
 module vga_bench #(
     parameter integer NCAM       = 3,
@@ -10,7 +11,8 @@ module vga_bench #(
     parameter integer HEIGHT     = 120,
     parameter integer ZOOM_SHIFT = 0,
     parameter integer BPC        = 4,
-    localparam integer AW = $clog2(WIDTH * HEIGHT)
+    parameter integer PIXELS_PER_WORD = 3,
+    localparam integer AW = `FRAME_ADDRESS_BITS(WIDTH * HEIGHT, PIXELS_PER_WORD)
 ) (
     input  wire               clk,
     input  wire               rst,
@@ -37,14 +39,17 @@ module vga_bench #(
     genvar k;
     generate
         for (k = 0; k < NCAM; k = k + 1) begin : camera
-            frame_buffer #(.WIDTH(WIDTH), .HEIGHT(HEIGHT), .BITS(12)) buffer (
+            frame_buffer #(.WIDTH(WIDTH), .HEIGHT(HEIGHT), .BITS(12), .PIXELS_PER_WORD(PIXELS_PER_WORD)) buffer (
                 .wr_clk(clk), .wr_en(wr_en && wr_cam == k), .wr_addr(wr_addr), .wr_data(wr_data),
                 .rd_clk(clk), .rd_addr(rd_addr), .rd_data(rd_data[12*k +: 12])
             );
         end
     endgenerate
 
-    vga #(.NCAM(NCAM), .WIDTH(WIDTH), .HEIGHT(HEIGHT), .ZOOM_SHIFT(ZOOM_SHIFT), .BPC(BPC)) display (
+    vga #(
+        .NCAM(NCAM), .WIDTH(WIDTH), .HEIGHT(HEIGHT), .PIXELS_PER_WORD(PIXELS_PER_WORD), .ZOOM_SHIFT(ZOOM_SHIFT),
+        .BPC(BPC)
+    ) display (
         .clk(clk), .rst(rst), .filtered(filtered), .color(color), .centroid(centroid), .proximity(proximity),
         .rd_addr(rd_addr), .rd_data(rd_data), .vga_r(vga_r), .vga_g(vga_g), .vga_b(vga_b),
         .hsync(hsync), .vsync(vsync), .active(active)
