@@ -5,6 +5,8 @@ is wrong, exit 2, and every output they would have written left as it was."""
 
 from __future__ import annotations
 
+import csv
+import io
 from pathlib import Path
 
 import pytest
@@ -14,12 +16,27 @@ from robobench.cores import REPOSITORY
 
 COMMITTED = (REPOSITORY / "reports" / "results.csv").read_text()
 LINES = COMMITTED.splitlines(keepends=True)
+
+
+def with_a_word_for_a_count() -> tuple[str, int]:
+    """The committed table with the first count in column used replaced by a word, and that line's number."""
+    used = LINES[0].rstrip("\n").split(",").index("used")
+    for number, line in enumerate(LINES[1:], start=2):
+        fields = next(csv.reader([line]))
+        if fields[used]:
+            fields[used] = "many"
+            changed = io.StringIO()
+            csv.writer(changed, lineterminator="\n").writerow(fields)
+            return "".join(LINES[: number - 1]) + changed.getvalue() + "".join(LINES[number:]), number
+    raise AssertionError("the committed results have no count")
+
+
+WORD_FOR_A_COUNT, WORD_LINE = with_a_word_for_a_count()
 BROKEN = {  # what the file holds -> (line, what the message says)
     "other columns": ("design,x\nd,1\n", 1, "a header with design, target, toolchain"),
     "a cut last row": (COMMITTED[:-20], len(LINES), "a complete last row ending in a line break"),
     "an empty file": ("", 1, "a header line, found an empty file"),
-    "a count that is not a number": ("".join(LINES[:2]) + LINES[2].replace(",277.0,", ",many,", 1), 3,
-                                     "a number in column used, found 'many'"),
+    "a count that is not a number": (WORD_FOR_A_COUNT, WORD_LINE, "a number in column used, found 'many'"),
 }
 OLD = "what an earlier run wrote\n"
 

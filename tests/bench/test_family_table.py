@@ -71,7 +71,8 @@ def test_every_empty_cell_says_why_and_every_verdict_is_a_note(table: pd.DataFra
         "no flow here yet: edalize 0.6.8's nextpnr tool knows no nexus arch"}
     assert cell(table, "Gowin", "follower_2cam", "logic")["missing"] == "no target for this board"
     markdown = render(table, "md", BUILDS)
-    assert ("- follower_1cam for tangnano20k_vga (Gowin): does not fit, needs 57 of 46 BSRAM; fits at SCALE=4, "
+    # 320x240 x 12 bits is 921,600 bits: 50 blocks of 18 Kbit, the packed buffer's count; the GW2AR-18 has 46
+    assert ("- follower_1cam for tangnano20k_vga (Gowin): does not fit, needs 50 of 46 BSRAM; fits at SCALE=4, "
             "160x120.") in markdown
     lut4 = result(results, "tangnano20k", "nextpnr-himbaechel-gowin", "LUT4")
     assert f"| logic (LUT4) |  | {lut4['used']:g} ({round(100 * lut4['used'] / 20736, 2):g} %) | not built (a) |" \

@@ -43,12 +43,13 @@ def cell(table: pd.DataFrame, app: str, resource: str, configuration: str) -> pd
 
 def test_the_paper_architecture_maps_to_the_published_block_ram(results: pd.DataFrame) -> None:
     """The same memory architecture as the published designs, through this toolchain: 114 / 60 / 90 DP16KD, as
-    the paper's Table 1 printed; this library's one buffer per camera is half of it."""
+    the paper's Table 1 printed; this library's one packed buffer per camera is at the physical limit, 921,600 bits
+    of 320x240 x 12 in 18,432-bit blocks: 50; 160x120: 12.5, so 13 a camera."""
     table = long_table(results, TABLES[0], published())
-    for app, blocks in (("follower_1cam", 114), ("follower_2cam", 60), ("tracker_3cam", 90)):
+    for app, blocks, limit in (("follower_1cam", 114, 50), ("follower_2cam", 60, 26), ("tracker_3cam", 90, 39)):
         paper = cell(table, app, "RAM16K", "paper")
         assert paper["used"] == paper["published_used"] == blocks and paper["ratio"] == 1
-        assert cell(table, app, "RAM16K", "library")["used"] == blocks / 2
+        assert cell(table, app, "RAM16K", "library")["used"] == limit
 
 
 def test_table1_compares_like_with_like(results: pd.DataFrame) -> None:

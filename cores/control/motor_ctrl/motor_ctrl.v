@@ -52,52 +52,54 @@ module motor_ctrl #(
     localparam signed [LAW_WIDTH-1:0] GAIN_STEER = K_STEER[LAW_WIDTH-1:0];
     localparam signed [LAW_WIDTH-1:0] MAX = LIMIT[LAW_WIDTH-1:0];
 
-    // Stage 1: the detection to act on (the new one, a held one, or none).
-    reg [2:0] held_proximity, use_proximity;
-    reg [7:0] held_centroid, use_centroid;
+    // Stage 1: the detection to act on (the new one, a held one, or none), and the law's two products, registered:
+    // a product (a DSP block on ECP5) and the sum and saturation after it would not fit one 20 ns clock.
+    reg [2:0] held_proximity;
+    reg [7:0] held_centroid;
     reg [7:0] lost_frames;
-    reg       use_valid;
+    reg       use_valid, use_stop;
+    reg signed [LAW_WIDTH-1:0] use_magnitude, use_steering;
     wire      may_hold = (HOLD_FRAMES != 0) && (lost_frames != HOLD_FRAMES[7:0]);
+    wire      seen = proximity != 3'd0;
+    wire [2:0] pick_proximity = seen ? proximity : (may_hold ? held_proximity : 3'd0);
+    wire [7:0] pick_centroid  = seen ? centroid : (may_hold ? held_centroid : 8'd0);
+
+    wire signed [4:0] offset;
+    centroid_offset to_offset (.centroid(pick_centroid), .offset(offset));
+    wire signed [LAW_WIDTH-1:0] distance = {{(LAW_WIDTH - 4){1'b0}}, 4'd5}
+                                           - {{(LAW_WIDTH - 3){1'b0}}, pick_proximity};
+    wire signed [LAW_WIDTH-1:0] magnitude = GAIN_MAGN * distance;
+    wire signed [LAW_WIDTH-1:0] steering = GAIN_STEER * {{(LAW_WIDTH - 5){offset[4]}}, offset};
 
     always @(posedge clk) begin
         if (rst) begin
             held_proximity <= 3'd0;
             held_centroid  <= 8'd0;
-            use_proximity  <= 3'd0;
-            use_centroid   <= 8'd0;
             lost_frames    <= 8'd0;
             use_valid      <= 1'b0;
+            use_stop       <= 1'b1;
+            use_magnitude  <= {LAW_WIDTH{1'b0}};
+            use_steering   <= {LAW_WIDTH{1'b0}};
         end else begin
             use_valid <= result_valid;
             if (result_valid) begin
-                if (proximity != 3'd0) begin
+                use_stop      <= pick_proximity == 3'd0;
+                use_magnitude <= magnitude;
+                use_steering  <= steering;
+                if (seen) begin
                     held_proximity <= proximity;
                     held_centroid  <= centroid;
-                    use_proximity  <= proximity;
-                    use_centroid   <= centroid;
                     lost_frames    <= 8'd0;
                 end else if (may_hold) begin
-                    use_proximity <= held_proximity;
-                    use_centroid  <= held_centroid;
-                    lost_frames   <= lost_frames + 8'd1;
-                end else begin
-                    use_proximity <= 3'd0;
-                    use_centroid  <= 8'd0;
+                    lost_frames <= lost_frames + 8'd1;
                 end
             end
         end
     end
 
-    // Stage 2: the law and the saturation.
-    wire signed [4:0] offset;
-    centroid_offset to_offset (.centroid(use_centroid), .offset(offset));
-
-    wire signed [LAW_WIDTH-1:0] distance = {{(LAW_WIDTH - 4){1'b0}}, 4'd5}
-                                           - {{(LAW_WIDTH - 3){1'b0}}, use_proximity};
-    wire signed [LAW_WIDTH-1:0] magnitude = GAIN_MAGN * distance;
-    wire signed [LAW_WIDTH-1:0] steering = GAIN_STEER * {{(LAW_WIDTH - 5){offset[4]}}, offset};
-    wire signed [LAW_WIDTH-1:0] left_raw = magnitude + steering;
-    wire signed [LAW_WIDTH-1:0] right_raw = magnitude - steering;
+    // Stage 2: the sums and the saturation.
+    wire signed [LAW_WIDTH-1:0] left_raw = use_magnitude + use_steering;
+    wire signed [LAW_WIDTH-1:0] right_raw = use_magnitude - use_steering;
 
     function automatic signed [VW-1:0] saturate(input signed [LAW_WIDTH-1:0] speed);
         if (speed > MAX) saturate = MAX[VW-1:0];
@@ -113,8 +115,8 @@ module motor_ctrl #(
         end else begin
             speed_valid <= use_valid;
             if (use_valid) begin
-                v_left  <= (use_proximity == 3'd0) ? {VW{1'b0}} : saturate(left_raw);
-                v_right <= (use_proximity == 3'd0) ? {VW{1'b0}} : saturate(right_raw);
+                v_left  <= use_stop ? {VW{1'b0}} : saturate(left_raw);
+                v_right <= use_stop ? {VW{1'b0}} : saturate(right_raw);
             end
         end
     end

@@ -14,13 +14,15 @@
 // writes them. A run of writes that starts or stops mid-word (a cut-short frame, a short line) leaves the words it
 // covers only in part as they were: at most P-1 pixels at each end of the run keep their old value, and no pixel is
 // ever written anywhere but at its own address.
-// The read returns the whole word and the lane's pixel is selected after the block RAM's output register.
+// The read returns the whole word and the lane's pixel is selected after the block RAM's output register. The
+// packed words are kept by word_memory, which lays them out in 9-bit slices of whole blocks.
 // Writes at or beyond WIDTH*HEIGHT pixels are dropped, so no address can alias into the frame.
 //
 // Parameters
 //   WIDTH, HEIGHT    frame size in pixels; pixel (x, y) is pixel number y*WIDTH + x.
 //   BITS             bits per pixel (12 for RGB444).
 //   PIXELS_PER_WORD  pixels a memory word (1: one word per pixel, as the published designs store them).
+//   SLICE_WORDS      packed words only: the block RAM's depth in its 9-bit mode, for word_memory's layout.
 //
 // No reset: memory contents are undefined until written (block RAM has no reset); the read register holds the
 // last word read. The count of lanes held starts at zero (an initial value), so a word is only ever completed from
@@ -33,6 +35,7 @@ module frame_buffer #(
     parameter integer HEIGHT          = 120,
     parameter integer BITS            = 12,
     parameter integer PIXELS_PER_WORD = 3,
+    parameter integer SLICE_WORDS     = 2048,
     localparam integer DEPTH = WIDTH * HEIGHT,
     localparam integer AW    = `FRAME_ADDRESS_BITS(DEPTH, PIXELS_PER_WORD)
 ) (
@@ -70,7 +73,6 @@ module frame_buffer #(
             localparam [WW-1:0] LAST_WORD = LAST_WORD_I[WW-1:0];
             localparam [LW-1:0] LAST_LANE = LAST_LANE_I[LW-1:0], TOP_LANE = TOP_LANE_I[LW-1:0];
 
-            reg [P*BITS-1:0] memory [0:WORDS-1];
             reg [P*BITS-1:0] held;       // lanes written so far of held_word (the top lane is never held)
             reg [WW-1:0]     held_word;
             reg [LW-1:0]     filled;     // lanes 0 .. filled-1 of held_word came in order
@@ -92,7 +94,6 @@ module frame_buffer #(
             always @(posedge wr_clk) begin
                 if (wr_en && in_frame) begin
                     if (completes) begin
-                        if (in_order) memory[wr_word] <= word;
                         filled <= {LW{1'b0}};
                     end else begin
                         held      <= word;
@@ -102,10 +103,13 @@ module frame_buffer #(
                 end
             end
 
-            reg [P*BITS-1:0] read;
-            reg [LW-1:0]     read_lane;
+            wire [P*BITS-1:0] read;
+            word_memory #(.WORDS(WORDS), .WIDTH(P * BITS), .SLICE_WORDS(SLICE_WORDS)) words (
+                .wr_clk(wr_clk), .wr_en(wr_en && in_frame && completes && in_order), .wr_addr(wr_word),
+                .wr_data(word), .rd_clk(rd_clk), .rd_addr(rd_addr[AW-1:LW]), .rd_data(read)
+            );
+            reg [LW-1:0] read_lane;
             always @(posedge rd_clk) begin
-                read      <= memory[rd_addr[AW-1:LW]];
                 read_lane <= rd_addr[LW-1:0];
             end
 
