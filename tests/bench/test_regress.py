@@ -183,8 +183,11 @@ def test_update_baseline_replaces_only_the_runs_builds(tmp_path: Path, capsys) -
     assert main(["regress", "--results", str(results), "--baseline", str(baseline), "--update-baseline"]) == 0
     accepted = read_table(baseline / "results.csv", RESULTS)
     assert len(accepted) == len(BASELINE)
-    assert accepted[(accepted["design"] == "camera_line") & (accepted["native_name"] == "DP16KD")
-                    & (accepted["target"] == "synth_ecp5")]["used"].tolist() == [58]
+    def blocks(table: pd.DataFrame) -> list[float]:
+        return table[(table["design"] == "camera_line") & (table["native_name"] == "DP16KD")
+                     & (table["target"] == "synth_ecp5")]["used"].tolist()
+
+    assert blocks(accepted) == [blocks(BASELINE)[0] + 1]  # the run's injected block, not the old baseline's
     assert main(["regress", "--results", str(results), "--baseline", str(baseline)]) == 0
     (baseline / "rules.toml").write_text("[[rules]]\nresource = 1\nkind = 'exact'\n")
     assert main(["regress", "--results", str(results), "--baseline", str(baseline)]) == 2
