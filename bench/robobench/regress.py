@@ -81,6 +81,9 @@ def _metrics(results: pd.DataFrame) -> pd.DataFrame:
     table = table[pd.to_numeric(table["value"], errors="coerce").notna()]
     table["value"] = table["value"].astype(float)
     table[KEY] = table[KEY].fillna("").astype(str)
+    # A clock is its source (nextpnr.clock_sources), not nextpnr's name for its net, which the RTL's edits change.
+    clocks = table["resource"] == "fmax_mhz"
+    table.loc[clocks, "native_name"] = table.loc[clocks, "clock"]
     table["tool_version"] = table["tool_version"].fillna("").astype(str)
     return table[[*KEY, "tool_version", "value"]].drop_duplicates(KEY, keep="last")
 

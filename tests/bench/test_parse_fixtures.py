@@ -6,10 +6,16 @@ Counts are (used, available as the file prints it or as the part is rated); Fmax
 
 from __future__ import annotations
 
+import json
+from pathlib import Path
+
 import pytest
 
+from robobench.cores import REPOSITORY
 from robobench.errors import ParseError
+from robobench.parsers.builddir import read_build_directory
 from robobench.parsers.detect import parse_text
+from robobench.toolchain.launcher import NEXTPNR_REPORT, NEXTPNR_ROUTED
 
 D = "diamond/"
 HEADLINES: dict[str, dict] = {
@@ -130,6 +136,12 @@ HEADLINES: dict[str, dict] = {
     # of X2/Y32, X2/Y33, X3/Y32 (a COMB and an FF each) and X60/Y66 (a COMB alone): 4 sites, not ceil(4/2) = 2.
     "nextpnr/nextpnr-ecp5-0.11.1_lfe5u85f_counter3_routed.json": dict(
         device=None, family="ECP5", version="0.11.1", counts={"SLICE": (4, None)}),
+    "nextpnr/nextpnr-ecp5-0.11.1_lfe5u85f_pll_counter_report.json": dict(
+        device=None, family="ECP5", counts={"TRELLIS_COMB": (5, 83640), "TRELLIS_FF": (3, 83640), "EHXPLLL": (1, 4)},
+        fmax={"sys_clk": (566.251, 25.0, True)}),
+    # By hand from NEXTPNR_BEL: five COMBs and three FFs on X2/Y4 SLICEB and SLICEC, X2/Y35, X3/Y35, X3/Y36 SLICEA.
+    "nextpnr/nextpnr-ecp5-0.11.1_lfe5u85f_pll_counter_routed.json": dict(
+        device=None, family="ECP5", version="0.11.1", counts={"SLICE": (5, None)}),
     "nextpnr/nextpnr-ice40_hx1k_apio_nand2tetris_report.json": dict(
         device=None, family="iCE40", counts={"ICESTORM_LC": (209, 1280), "ICESTORM_RAM": (16, 16), "SB_IO": (10, 112)},
         fmax={"clk$SB_IO_IN_$glb_clk": (88.676, 12.0, True)}),
@@ -205,3 +217,21 @@ def test_units_never_mix_lut4_with_alm_or_lut6(fixture_text) -> None:
         text, path = fixture_text(relative)
         units |= {r.unit for r in parse_text(text, path) if r.resource == "logic" and r.parent is None}
     assert {"ALM", "LUT6", "LUT4", "SLICE"} <= units
+
+
+@pytest.mark.parametrize(("design", "clocks"), [
+    ("pll_counter", {"sys_clk": "clocks.pll.CLKOP"}),  # the PLL's output (targets/ulx3s/sys_clock.v: clocks.pll)
+    ("counter3", {"$glbnet$clk$TRELLIS_IO_IN": "clk"}),  # the port, through its IO and global buffer
+])
+def test_a_clock_is_named_by_its_source(design: str, clocks: dict[str, str], fixture_text, tmp_path: Path) -> None:
+    """A build directory's Fmax records name the clock by where it comes from, read from the routed netlist: a
+    name the design's edits leave alone, so the gate compares the same clock run after run."""
+    for kind, name in (("report", NEXTPNR_REPORT), ("routed", NEXTPNR_ROUTED)):
+        relative = f"nextpnr/nextpnr-ecp5-0.11.1_lfe5u85f_{design}_{kind}.json"
+        if (REPOSITORY / "tests" / "fixtures" / "reports" / relative).is_file():
+            (tmp_path / name).write_text(fixture_text(relative)[0])
+    if not (tmp_path / NEXTPNR_REPORT).is_file():  # counter3 has no report of its own: its clock's line
+        (tmp_path / NEXTPNR_REPORT).write_text(json.dumps({"utilization": {}, "fmax": {
+            "$glbnet$clk$TRELLIS_IO_IN": {"achieved": 300.0, "constraint": 25}}}))
+    found = {r.native_name: r.clock for r in read_build_directory(tmp_path) if r.resource == "fmax_mhz"}
+    assert found == clocks

@@ -116,6 +116,15 @@ def test_injected_regressions_fail(kind: str, metric: str, gate) -> None:
     assert f"| regression | {where[0]} |" in report
 
 
+def test_a_clock_nextpnr_renamed_is_still_compared(gate) -> None:
+    """The same clock (its source, the record's clock) under another nextpnr net name, 10 % slower: a regression,
+    not a clock gone and a new one."""
+    run = injected(_run("whole matrix"), ("follower_1cam", "nextpnr", "$glbnet$cam_pclk"), "fmax")
+    run.loc[row_of(run, "follower_1cam", "nextpnr", "$glbnet$cam_pclk"), "native_name"] = "$glbnet$line.pclk"
+    status, report = gate(run)
+    assert status == 1 and "1 regression" in report and "| missing |" not in report and "| new |" not in report
+
+
 def test_a_leaf_core_changed_by_hand_fails(gate) -> None:
     """The issue's reproduction: pwm's LUT4 from 19 to 999 in a yosys-only results table."""
     run = BASELINE[BASELINE["design"] == "pwm"].copy()

@@ -72,7 +72,7 @@ def read_build_directory(directory: Path, device: str | None = None, family: str
         tool = nextpnr_tool or NEXTPNR_OF_FAMILY.get(str(found[0].family) if found else "", "nextpnr")
         packed = (nextpnr.parse_routed_netlist(routed.read_text(), str(routed), tool=tool, device=device)
                   if routed.is_file() else [])
-        found = _clocks_named_by_port(found, directory)
+        found = _clocks_named_by_source(found, directory)
         version = versions.get(tool) or next((r.tool_version for r in packed if r.tool_version), None)
         records += [_named(r, tool, version) for r in [*found, *packed]]
     stages = directory / STAGES
@@ -81,15 +81,16 @@ def read_build_directory(directory: Path, device: str | None = None, family: str
     return records
 
 
-def _clocks_named_by_port(records: list[Record], directory: Path) -> list[Record]:
-    """Fmax records whose clock nextpnr named by an inner net, renamed to the port the net comes from, read from
-    edalize's routed netlist (``<name>.routed.json``, the Gowin flow's)."""
-    inner = [r.native_name for r in records if r.resource == "fmax_mhz" and "." in str(r.clock)]
-    routed = sorted(directory.glob(f"*{ROUTED_SUFFIX}"))
-    if not inner or not routed:
+def _clocks_named_by_source(records: list[Record], directory: Path) -> list[Record]:
+    """Fmax records renamed to where their clock comes from (nextpnr.clock_sources), read from the routed netlist
+    the build left (the adapter's nextpnr_routed.json, or the Gowin flow's ``<name>.routed.json``)."""
+    nets = [r.native_name for r in records if r.resource == "fmax_mhz"]
+    routed = [directory / NEXTPNR_ROUTED] if (directory / NEXTPNR_ROUTED).is_file() else \
+        sorted(directory.glob(f"*{ROUTED_SUFFIX}"))
+    if not nets or not routed:
         return records
     _, top = nextpnr.load_routed_netlist(routed[0].read_text(), str(routed[0]))
-    named = nextpnr.clock_ports(top, inner)
+    named = nextpnr.clock_sources(top, nets)
     return [replace(r, clock=named[r.native_name]) if r.native_name in named else r for r in records]
 
 

@@ -89,30 +89,40 @@ def load_routed_netlist(text: str, path: str) -> tuple[dict, dict]:
     return netlist, top if isinstance(top, dict) else {}
 
 
-def clock_ports(top: dict, nets: list[str], hops: int = 4) -> dict[str, str]:
-    """net -> the top-level input port it is buffered from, for the nets nextpnr names its clocks by.
-    nextpnr-himbaechel-gowin names a clock after a net inside the design ("u.pwm.clk", an IBUF's output); the
-    port is found by walking back through the one-input cells (IBUF, BUFG) that drive it."""
-    ports = {bit: name for name, port in top.get("ports", {}).items() if port.get("direction") == "input"
-             for bit in port.get("bits", [])}
-    driver_input: dict[object, object] = {}  # a one-input cell's output bit -> its input bit
-    for cell in top.get("cells", {}).values():
+def clock_sources(top: dict, nets: list[str], hops: int = 6) -> dict[str, str]:
+    """net -> where the clock comes from, named so that an edit of the design leaves the name alone: the top-level
+    port it is buffered from (through the one-signal cells the flows insert: IO buffers, global buffers), else the
+    output of the cell that makes it, "<cell>.<port>" (a PLL: "clocks.pll.CLKOP"). nextpnr names a clock after one
+    of the many names its net has in the design ("camera[0].line.buffer.rd_clk", "u.pwm.clk"); which one it picks
+    changes with the RTL, and a gate cannot compare an Fmax across a rename."""
+    ports = {}  # bit -> the port's name, with its bit index for a bus ("cam_pclk[1]")
+    for name, port in top.get("ports", {}).items():
+        bits = port.get("bits", []) if port.get("direction") in ("input", "inout") else []
+        for index, bit in enumerate(bits, start=int(port.get("offset", 0))):
+            ports[bit] = f"{name}[{index}]" if len(bits) > 1 else name
+    drivers: dict[object, tuple[str, str, list[object]]] = {}  # output bit -> (cell, port, the cell's signal inputs)
+    for name, cell in top.get("cells", {}).items():
         directions, connections = cell.get("port_directions", {}), cell.get("connections", {})
-        inputs = [bits for port, bits in connections.items() if directions.get(port) == "input"]
-        if len(inputs) == 1 and len(inputs[0]) == 1:
-            for port, bits in connections.items():
-                if directions.get(port) == "output" and len(bits) == 1:
-                    driver_input[bits[0]] = inputs[0][0]
+        signals = [bit for port, bits in connections.items() if directions.get(port) in ("input", "inout")
+                   for bit in bits if isinstance(bit, int)]  # constants are strings ("0", "1", "x")
+        for port, bits in connections.items():
+            if directions.get(port) == "output" and len(bits) == 1:
+                drivers[bits[0]] = (name, port, signals)
     found = {}
     for net in nets:
         bits = top.get("netnames", {}).get(net, {}).get("bits", [])
         bit = bits[0] if len(bits) == 1 else None
         for _ in range(hops):
-            if bit in ports or bit not in driver_input:
+            if bit in ports:
+                found[net] = ports[bit]
                 break
-            bit = driver_input[bit]
-        if bit in ports:
-            found[net] = ports[bit]
+            if bit not in drivers:
+                break
+            cell, port, signals = drivers[bit]
+            if len(signals) != 1:
+                found[net] = f"{cell}.{port}"
+                break
+            bit = signals[0]
     return found
 
 

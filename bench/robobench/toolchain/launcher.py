@@ -36,7 +36,7 @@ YOWASP_TOOLS = frozenset({
 # edalize calls every himbaechel micro-architecture nextpnr-himbaechel; the wheel is chosen by the part's prefix.
 HIMBAECHEL_UARCHES = {"GW": "gowin"}
 NEXTPNR_REPORT = "nextpnr_report.json"
-NEXTPNR_ROUTED = "nextpnr_routed.json"  # ECP5: the routed netlist, for the packed SLICE count
+NEXTPNR_ROUTED = "nextpnr_routed.json"  # the routed netlist: packed SLICEs (ECP5), clock sources
 STAGES = "stages.jsonl"
 STAGES_VARIABLE = "ROBOBENCH_STAGES"
 
@@ -72,7 +72,7 @@ def command_for(tool: str, args: Sequence[str]) -> list[str]:
     if tool in YOWASP_TOOLS:
         if tool.startswith("nextpnr-") and "--report" not in args and "--gui" not in args:
             args += ["--report", NEXTPNR_REPORT]
-        if tool == "nextpnr-ecp5" and "--write" not in args and "--gui" not in args:
+        if tool in ("nextpnr-ecp5", "nextpnr-ice40") and "--write" not in args and "--gui" not in args:
             args += ["--write", NEXTPNR_ROUTED]
         return [find_program(f"yowasp-{tool}"), *args]
     return [find_program(tool), *args]
