@@ -142,6 +142,10 @@ HEADLINES: dict[str, dict] = {
     # By hand from NEXTPNR_BEL: five COMBs and three FFs on X2/Y4 SLICEB and SLICEC, X2/Y35, X3/Y35, X3/Y36 SLICEA.
     "nextpnr/nextpnr-ecp5-0.11.1_lfe5u85f_pll_counter_routed.json": dict(
         device=None, family="ECP5", version="0.11.1", counts={"SLICE": (5, None)}),
+    "nextpnr/nextpnr-ice40-0.11.1_hx8k_pll_counter_report.json": dict(
+        device=None, family="iCE40", counts={"ICESTORM_LC": (7, 7680), "ICESTORM_PLL": (1, 2), "SB_GB": (1, 8),
+                                             "SB_IO": (4, 107)},
+        fmax={"sys_clk": (474.608, 12.0, True)}),
     "nextpnr/nextpnr-ice40_hx1k_apio_nand2tetris_report.json": dict(
         device=None, family="iCE40", counts={"ICESTORM_LC": (209, 1280), "ICESTORM_RAM": (16, 16), "SB_IO": (10, 112)},
         fmax={"clk$SB_IO_IN_$glb_clk": (88.676, 12.0, True)}),
@@ -181,10 +185,17 @@ def test_headline_numbers(relative: str, fixture_text) -> None:
 def test_every_fixture_is_covered(fixture_text) -> None:
     sources, _ = fixture_text("SOURCES.tsv")
     listed = {"/".join(line.split("\t")[:2]) for line in sources.splitlines()[1:] if line.strip()}
-    assert listed - set(HEADLINES) == {"radiant/radiant2024.1_ice40up5k_lab7_impl_1.twr", GOWIN_OUT_OF_BSRAM}
+    assert listed - set(HEADLINES) == {"radiant/radiant2024.1_ice40up5k_lab7_impl_1.twr", GOWIN_OUT_OF_BSRAM,
+                                       ICE40_ROUTED}
 
 
 GOWIN_OUT_OF_BSRAM = "nextpnr/nextpnr-himbaechel-gowin-0.11.1_gw2ar18_follower_1cam_vga_nextpnr.log"
+# An iCE40 routed netlist has no count of its own (packed SLICEs are ECP5's): it is read for its clocks.
+ICE40_ROUTED = "nextpnr/nextpnr-ice40-0.11.1_hx8k_pll_counter_routed.json"
+
+
+def test_an_ice40_routed_netlist_gives_no_counts(fixture_text) -> None:
+    assert parse_text(*fixture_text(ICE40_ROUTED)) == []
 
 
 def test_a_place_and_route_that_stopped_is_refused_where_it_stopped(fixture_text) -> None:
@@ -219,15 +230,19 @@ def test_units_never_mix_lut4_with_alm_or_lut6(fixture_text) -> None:
     assert {"ALM", "LUT6", "LUT4", "SLICE"} <= units
 
 
-@pytest.mark.parametrize(("design", "clocks"), [
-    ("pll_counter", {"sys_clk": "clocks.pll.CLKOP"}),  # the PLL's output (targets/ulx3s/sys_clock.v: clocks.pll)
-    ("counter3", {"$glbnet$clk$TRELLIS_IO_IN": "clk"}),  # the port, through its IO and global buffer
+@pytest.mark.parametrize(("stem", "clocks"), [
+    # the PLL's output (targets/ulx3s/sys_clock.v, instance clocks.pll)
+    ("nextpnr-ecp5-0.11.1_lfe5u85f_pll_counter", {"sys_clk": "clocks.pll.CLKOP"}),
+    # the global buffer nextpnr-ice40 puts on the PLL's output A, wired to it outside the netlist
+    ("nextpnr-ice40-0.11.1_hx8k_pll_counter", {"sys_clk": "clocks.pll_pllout_a"}),
+    # the port, through its IO and global buffer
+    ("nextpnr-ecp5-0.11.1_lfe5u85f_counter3", {"$glbnet$clk$TRELLIS_IO_IN": "clk"}),
 ])
-def test_a_clock_is_named_by_its_source(design: str, clocks: dict[str, str], fixture_text, tmp_path: Path) -> None:
+def test_a_clock_is_named_by_its_source(stem: str, clocks: dict[str, str], fixture_text, tmp_path: Path) -> None:
     """A build directory's Fmax records name the clock by where it comes from, read from the routed netlist: a
     name the design's edits leave alone, so the gate compares the same clock run after run."""
     for kind, name in (("report", NEXTPNR_REPORT), ("routed", NEXTPNR_ROUTED)):
-        relative = f"nextpnr/nextpnr-ecp5-0.11.1_lfe5u85f_{design}_{kind}.json"
+        relative = f"nextpnr/{stem}_{kind}.json"
         if (REPOSITORY / "tests" / "fixtures" / "reports" / relative).is_file():
             (tmp_path / name).write_text(fixture_text(relative)[0])
     if not (tmp_path / NEXTPNR_REPORT).is_file():  # counter3 has no report of its own: its clock's line

@@ -89,12 +89,18 @@ def load_routed_netlist(text: str, path: str) -> tuple[dict, dict]:
     return netlist, top if isinstance(top, dict) else {}
 
 
+# nextpnr-ice40 names a global buffer "$gbuf_<signal>"; a PLL's global output reaches it by dedicated wiring, which
+# the netlist does not show ("$gbuf_robot.clocks.pll_pllout_a": the PLL robot.clocks.pll's output A).
+GLOBAL_BUFFER_PREFIX = "$gbuf_"
+
+
 def clock_sources(top: dict, nets: list[str], hops: int = 6) -> dict[str, str]:
     """net -> where the clock comes from, named so that an edit of the design leaves the name alone: the top-level
     port it is buffered from (through the one-signal cells the flows insert: IO buffers, global buffers), else the
-    output of the cell that makes it, "<cell>.<port>" (a PLL: "clocks.pll.CLKOP"). nextpnr names a clock after one
-    of the many names its net has in the design ("camera[0].line.buffer.rd_clk", "u.pwm.clk"); which one it picks
-    changes with the RTL, and a gate cannot compare an Fmax across a rename."""
+    output of the cell that makes it, "<cell>.<port>" (a PLL: "clocks.pll.CLKOP"; on iCE40 the PLL output's global
+    buffer, "robot.clocks.pll_pllout_a"). nextpnr names a clock after one of the many names its net has in the
+    design ("camera[0].line.buffer.rd_clk", "u.pwm.clk"); which one it picks changes with the RTL, and a gate
+    cannot compare an Fmax across a rename."""
     ports = {}  # bit -> the port's name, with its bit index for a bus ("cam_pclk[1]")
     for name, port in top.get("ports", {}).items():
         bits = port.get("bits", []) if port.get("direction") in ("input", "inout") else []
@@ -119,6 +125,9 @@ def clock_sources(top: dict, nets: list[str], hops: int = 6) -> dict[str, str]:
             if bit not in drivers:
                 break
             cell, port, signals = drivers[bit]
+            if not signals and cell.startswith(GLOBAL_BUFFER_PREFIX):  # fed by dedicated wiring, named after it
+                found[net] = cell.removeprefix(GLOBAL_BUFFER_PREFIX)
+                break
             if len(signals) != 1:
                 found[net] = f"{cell}.{port}"
                 break
