@@ -13,7 +13,8 @@ os.environ.update(tool_environment())
 
 # These files build into the repository's own build/ tree with fusesoc's default names (the README's commands, a
 # user's `robobench run --core pwm`), so two of them at once would build the same directory: one worker runs them all.
-REPOSITORY_BUILDS = {"test_readme.py", "test_cli_parse.py", "test_cli_run.py", "test_cache.py"}
+REPOSITORY_BUILDS = {"test_readme.py", "test_cli_parse.py", "test_cli_run.py", "test_cache.py",
+                     "test_concurrent_runs.py"}
 
 
 @pytest.hookimpl(optionalhook=True)

@@ -13,6 +13,7 @@ import pandas as pd
 
 from robobench.build import BuildOutcome, load_spec
 from robobench.cache import build_or_reuse
+from robobench.lock import holding_the_build_tree
 from robobench.matrix import MatrixEntry
 from robobench.progress import reporter, skipped_line
 from robobench.publish import publish
@@ -57,8 +58,15 @@ def existing_results(reports: Path) -> pd.DataFrame:
 def run(entries: list[MatrixEntry], reports: Path, store: Path, jobs: int, use_cache: bool = True,
         as_json: bool = False, columns: Mapping | None = None) -> Run:
     """Build each entry (a vendor one only where its program is on PATH, else it is skipped and says why), in
-    ``jobs`` threads; update ``reports``' results with the builds' rows, append them to ``store``, publish."""
+    ``jobs`` threads; update ``reports``' results with the builds' rows, append them to ``store``, publish. One
+    run at a time in a checkout: a second waits for the build tree's lock (robobench.lock)."""
     check_toolchain()
+    with holding_the_build_tree():
+        return _run(entries, reports, store, jobs, use_cache, as_json, columns)
+
+
+def _run(entries: list[MatrixEntry], reports: Path, store: Path, jobs: int, use_cache: bool, as_json: bool,
+         columns: Mapping | None) -> Run:
     env = tool_environment()
     existing = existing_results(reports)  # read first: a broken table or store stops the run before any build
     load_store(store)
@@ -84,6 +92,11 @@ def run(entries: list[MatrixEntry], reports: Path, store: Path, jobs: int, use_c
 
 def merge(paths: list[Path], reports: Path, store: Path, columns: Mapping | None = None) -> Run:
     """Join the results tables of separate runs (CI matrix jobs) into ``reports``' table, as one run."""
+    with holding_the_build_tree():
+        return _merge(paths, reports, store, columns)
+
+
+def _merge(paths: list[Path], reports: Path, store: Path, columns: Mapping | None) -> Run:
     tables = [read_results(path) for path in paths]
     merged = typed(pd.concat(tables, ignore_index=True), RESULTS)
     builds = merged_build_list(zip(paths, tables, strict=True))

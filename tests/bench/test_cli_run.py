@@ -42,8 +42,8 @@ def test_the_list_names_every_build() -> None:
 
     from robobench.matrix import matrix
 
-    said = re.search(r"lists (\d+)\s+builds, (\d+) open-flow builds that run here and (\d+) vendor builds",
-                     (REPOSITORY / "README.md").read_text())
+    said = re.search(r"lists\s+(\d+)\s+builds,\s+(\d+)\s+open-flow\s+builds\s+that\s+run\s+here\s+and\s+(\d+)\s+vendor"
+                     r"\s+builds", (REPOSITORY / "README.md").read_text())  # wherever the text wraps
     assert said, "the README's count of builds"
     entries = matrix()
     vendor = sum(1 for e in entries if e.program)

@@ -1,0 +1,41 @@
+# SPDX-License-Identifier: MIT
+"""One `robobench run` (or merge) at a time in a checkout: runs share the build tree and read, update and rename
+the same results table and store, so a second run waits for the first instead of losing its rows."""
+
+from __future__ import annotations
+
+import fcntl
+import os
+import sys
+from collections.abc import Iterator
+from contextlib import contextmanager
+from pathlib import Path
+
+from robobench.cores import REPOSITORY
+
+LOCK_NAME = ".robobench.lock"
+
+
+@contextmanager
+def holding_the_build_tree(build_root: Path = REPOSITORY / "build") -> Iterator[None]:
+    """Hold ``build_root``'s lock for the block; while another process holds it, say so once and wait."""
+    build_root.mkdir(parents=True, exist_ok=True)
+    with open(build_root / LOCK_NAME, "a+", encoding="utf-8") as lock:
+        try:
+            fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            lock.seek(0)
+            holder = lock.read().strip() or "unknown"
+            print(f"robobench: another run (pid {holder}) holds {build_root.name}/, waiting", file=sys.stderr,
+                  flush=True)
+            fcntl.flock(lock, fcntl.LOCK_EX)
+        lock.seek(0)
+        lock.truncate()
+        lock.write(f"{os.getpid()}\n")
+        lock.flush()
+        try:
+            yield
+        finally:
+            lock.seek(0)
+            lock.truncate()
+            fcntl.flock(lock, fcntl.LOCK_UN)

@@ -1,0 +1,44 @@
+# SPDX-License-Identifier: MIT
+"""Two `robobench run`s at once in one checkout: the second waits for the first (saying who holds build/), and the
+store keeps every row of both, where a read-modify-rename each could have lost the other's."""
+
+from __future__ import annotations
+
+import fcntl
+import os
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from robobench.cores import REPOSITORY
+from robobench.lock import LOCK_NAME
+from robobench.schema import RESULTS, read_table
+
+
+def start(reports: Path) -> subprocess.Popen:
+    return subprocess.Popen([sys.executable, "-m", "robobench.cli", "run", "--core", "pwm", "--rebuild", "-j", "1",
+                             "--reports", str(reports), "--store", str(reports / "store.csv")],
+                            cwd=REPOSITORY, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+
+
+def test_a_second_run_waits_and_the_store_keeps_both(tmp_path: Path) -> None:
+    reports = tmp_path / "reports"
+    with open(REPOSITORY / "build" / LOCK_NAME, "a+", encoding="utf-8") as held:  # this test is "the first run"
+        fcntl.flock(held, fcntl.LOCK_EX)
+        held.seek(0)
+        held.truncate()
+        held.write(f"{os.getpid()}\n")
+        held.flush()
+        first, second = start(reports), start(reports)
+        waiting = first.stderr.readline()
+        time.sleep(1)  # the second has had time to do anything it would do without the lock
+        assert waiting == f"robobench: another run (pid {os.getpid()}) holds build/, waiting\n"
+        assert not reports.exists(), "nothing is read or written before the lock is held"
+        fcntl.flock(held, fcntl.LOCK_UN)
+    for run in (first, second):
+        out, err = run.communicate(timeout=600)
+        assert run.returncode == 0, out + err
+    results = read_table(reports / "results.csv", RESULTS)
+    store = read_table(reports / "store.csv", RESULTS)  # the store holds results rows
+    assert len(results) > 0 and len(store) == 2 * len(results)  # both runs' rows, one results table
