@@ -43,6 +43,24 @@ def test_the_page_is_self_contained(reports: Path) -> None:
     assert str(results["git_commit"].iloc[0]) in page
 
 
+def test_the_page_shows_what_the_gate_finds(tmp_path: Path) -> None:
+    """The committed run against a baseline where follower_1cam took one DP16KD fewer: the page's gate fails and
+    names the regression (against its own baseline the committed run passes: the test above)."""
+    shutil.copytree(REPOSITORY / "reports" / "baseline", tmp_path / "baseline")
+    accepted = tmp_path / "baseline" / "results.csv"
+    table = pd.read_csv(accepted, dtype=str, keep_default_na=False)
+    block = ((table["design"] == "follower_1cam") & (table["target"] == "ulx3s") & (table["tool"] == "nextpnr-ecp5")
+             & (table["native_name"] == "DP16KD"))
+    assert block.sum() == 1
+    table.loc[block, "used"] = str(float(table.loc[block, "used"].iloc[0]) - 1)
+    table.to_csv(accepted, index=False)
+    assert main(["report", "--results", str(REPOSITORY / "reports" / "results.csv"), "--reports", str(tmp_path)]) == 0
+    page = (tmp_path / "report.html").read_text()
+    assert "Regression gate" in page and "FAIL" in page
+    rows = re.findall(r"<tr>(.*?)</tr>", page, re.S)
+    assert [r for r in rows if "regression" in r and "follower_1cam" in r and "DP16KD" in r and ">ulx3s<" in r]
+
+
 def test_headless_chromium_renders_it(reports: Path, tmp_path: Path) -> None:
     if not any(shutil.which(name) for name in CHROMIUM):
         pytest.skip("skipped: chromium not found (apt-get install chromium)")
