@@ -8,7 +8,6 @@ import os
 import signal
 import subprocess
 import sys
-import time
 from pathlib import Path
 
 import pandas as pd
@@ -54,7 +53,9 @@ def test_killed_run_leaves_a_readable_store_and_the_rerun_completes(tmp_path: Pa
     earlier = read_table(REPOSITORY / "reports" / "results.csv", RESULTS).head(3).assign(design="earlier")
     store.write_text(to_csv(earlier))  # an earlier run's rows
     first = run(tmp_path, "--rebuild")
-    time.sleep(5)  # some builds done, one in flight
+    for line in first.stdout:  # killed once one build has finished and the others have not (-j 1, flushed lines)
+        if line.startswith("built in"):
+            break
     os.killpg(first.pid, signal.SIGKILL)
     first.wait()
     assert list(pd.read_csv(store)["design"]) == ["earlier"] * 3, "the store is whole: untouched by the killed run"
