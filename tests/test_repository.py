@@ -10,6 +10,7 @@ import subprocess
 from pathlib import Path
 
 import pytest
+import yaml
 
 from robobench.cores import REPOSITORY
 
@@ -58,6 +59,16 @@ def test_workflows_pass_zizmor() -> None:
 
 def test_workflows_exist() -> None:
     assert [p.name for p in WORKFLOWS] == ["ci.yml", "nightly.yml"]
+
+
+def test_the_nightly_runs_the_suite_with_its_large_settings() -> None:
+    """The README promises ROBOBENCH_SWEEP=1 and ROBOBENCH_PROPERTY_EXAMPLES=500 for the nightly run."""
+    nightly = yaml.safe_load((REPOSITORY / ".github" / "workflows" / "nightly.yml").read_text())
+    steps = [step for job in nightly["jobs"].values() for step in job.get("steps", [])]
+    suite = [step for step in steps if ".venv/bin/pytest" in step.get("run", "")]
+    assert [step.get("env") for step in suite] == [{"ROBOBENCH_SWEEP": "1", "ROBOBENCH_PROPERTY_EXAMPLES": "500"}]
+    readme = (REPOSITORY / "README.md").read_text()
+    assert "ROBOBENCH_SWEEP=1" in readme and "ROBOBENCH_PROPERTY_EXAMPLES=500" in readme
 
 
 def test_ruff_clean() -> None:

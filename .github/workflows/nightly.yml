@@ -101,6 +101,30 @@ jobs:
           name: results-${{ matrix.design }}-${{ matrix.target }}
           path: out/results.csv
 
+  suite:
+    name: The test suite with the nightly's large settings
+    runs-on: ubuntu-24.04
+    timeout-minutes: 240
+    steps:
+      - uses: actions/checkout@11bd71901bbe5b1630ceea73d27597364c9af683 # v4.2.2
+        with:
+          persist-credentials: false
+      - uses: actions/setup-python@0b93645e9fea7318ecaed2b359559ac225c90a2b # v5.3.0
+        with:
+          python-version: "3.11"
+      - name: Cache the YoWASP tools' compiled WebAssembly
+        uses: actions/cache@1bd1e32a3bdc45362d1e726936510720a7c30a57 # v4.2.0
+        with:
+          path: ~/.cache/YoWASP
+          key: yowasp-${{ hashFiles('pyproject.toml') }}
+      - name: Test, ten times the vision scenes and 500 examples a parser property
+        env:
+          ROBOBENCH_SWEEP: "1"
+          ROBOBENCH_PROPERTY_EXAMPLES: "500"
+        run: |
+          python3 -m venv .venv && .venv/bin/pip install -e '.[test]'
+          .venv/bin/pytest
+
   collate:
     name: Collate, goals and the regression gate
     needs: [open, vendor]
