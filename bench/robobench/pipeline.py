@@ -61,15 +61,21 @@ def run(entries: list[MatrixEntry], reports: Path, store: Path, jobs: int, use_c
     ``jobs`` threads; update ``reports``' results with the builds' rows, append them to ``store``, publish. One
     run at a time in a checkout: a second waits for the build tree's lock (robobench.lock)."""
     check_toolchain()
+    _check_tables(reports, store)
     with holding_the_build_tree():
         return _run(entries, reports, store, jobs, use_cache, as_json, columns)
+
+
+def _check_tables(reports: Path, store: Path) -> None:
+    """A broken results table or store stops a run or merge at once, before it waits for another run."""
+    existing_results(reports)
+    load_store(store)
 
 
 def _run(entries: list[MatrixEntry], reports: Path, store: Path, jobs: int, use_cache: bool, as_json: bool,
          columns: Mapping | None) -> Run:
     env = tool_environment()
-    existing = existing_results(reports)  # read first: a broken table or store stops the run before any build
-    load_store(store)
+    existing = existing_results(reports)  # read again under the lock: another run may have replaced it
     runnable = [e for e in entries if not e.program or shutil.which(e.program)]
     skipped = [Skipped(e.design, e.target, e.flow, f"{e.program} not on PATH (run on a licensed machine, or "
                                                      f"`robobench import` its reports)")
@@ -92,12 +98,14 @@ def _run(entries: list[MatrixEntry], reports: Path, store: Path, jobs: int, use_
 
 def merge(paths: list[Path], reports: Path, store: Path, columns: Mapping | None = None) -> Run:
     """Join the results tables of separate runs (CI matrix jobs) into ``reports``' table, as one run."""
-    with holding_the_build_tree():
-        return _merge(paths, reports, store, columns)
-
-
-def _merge(paths: list[Path], reports: Path, store: Path, columns: Mapping | None) -> Run:
     tables = [read_results(path) for path in paths]
+    _check_tables(reports, store)
+    with holding_the_build_tree():
+        return _merge(paths, tables, reports, store, columns)
+
+
+def _merge(paths: list[Path], tables: list[pd.DataFrame], reports: Path, store: Path,
+           columns: Mapping | None) -> Run:
     merged = typed(pd.concat(tables, ignore_index=True), RESULTS)
     builds = merged_build_list(zip(paths, tables, strict=True))
     table = update(existing_results(reports), merged, builds)

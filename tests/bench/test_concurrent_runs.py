@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 """Two `robobench run`s at once in one checkout: the second waits for the first (saying who holds build/), and the
-store keeps every row of both, where a read-modify-rename each could have lost the other's."""
+store keeps every row of both, where a read-modify-rename each could have lost the other's; a broken store or
+results table still fails at once, without waiting for the run that holds the lock."""
 
 from __future__ import annotations
 
@@ -42,3 +43,14 @@ def test_a_second_run_waits_and_the_store_keeps_both(tmp_path: Path) -> None:
     results = read_table(reports / "results.csv", RESULTS)
     store = read_table(reports / "store.csv", RESULTS)  # the store holds results rows
     assert len(results) > 0 and len(store) == 2 * len(results)  # both runs' rows, one results table
+
+
+def test_a_broken_store_fails_at_once_while_another_run_holds_the_lock(tmp_path: Path) -> None:
+    broken = tmp_path / "store.csv"
+    broken.write_text("design,x\nd,1\n")
+    with open(REPOSITORY / "build" / LOCK_NAME, "a+", encoding="utf-8") as held:
+        fcntl.flock(held, fcntl.LOCK_EX)
+        said = subprocess.run([sys.executable, "-m", "robobench.cli", "run", "--core", "pwm", "--reports",
+                               str(tmp_path / "reports"), "--store", str(broken)],
+                              cwd=REPOSITORY, capture_output=True, text=True, timeout=60)
+    assert said.returncode == 2 and said.stderr.startswith(f"robobench: {broken}:1: expected "), said.stderr
