@@ -66,13 +66,15 @@ def read_build_directory(directory: Path, device: str | None = None, family: str
     stat = directory / STAT_JSON
     if stat.is_file():
         records += yosys.parse_stat_json(stat.read_text(), str(stat), device=device)
-    report, routed = directory / NEXTPNR_REPORT, directory / NEXTPNR_ROUTED
+    report, routed = directory / NEXTPNR_REPORT, routed_netlist(directory)
     if report.is_file():
         found = nextpnr.parse_report_json(report.read_text(), str(report), device=device)
         tool = nextpnr_tool or NEXTPNR_OF_FAMILY.get(str(found[0].family) if found else "", "nextpnr")
-        packed = (nextpnr.parse_routed_netlist(routed.read_text(), str(routed), tool=tool, device=device)
-                  if routed.is_file() else [])
-        found = _clocks_named_by_source(found, directory)
+        packed: list[Record] = []
+        if routed:  # read once, for the packed SLICEs (ECP5) and for where each clock comes from
+            netlist, top = nextpnr.load_routed_netlist(routed.read_text(), str(routed))
+            packed = nextpnr.packed_slices(netlist, top, str(routed), tool=tool, device=device)
+            found = _clocks_named_by_source(found, top)
         version = versions.get(tool) or next((r.tool_version for r in packed if r.tool_version), None)
         records += [_named(r, tool, version) for r in [*found, *packed]]
     stages = directory / STAGES
@@ -81,16 +83,16 @@ def read_build_directory(directory: Path, device: str | None = None, family: str
     return records
 
 
-def _clocks_named_by_source(records: list[Record], directory: Path) -> list[Record]:
-    """Fmax records renamed to where their clock comes from (nextpnr.clock_sources), read from the routed netlist
-    the build left (the adapter's nextpnr_routed.json, or the Gowin flow's ``<name>.routed.json``)."""
-    nets = [r.native_name for r in records if r.resource == "fmax_mhz"]
-    routed = [directory / NEXTPNR_ROUTED] if (directory / NEXTPNR_ROUTED).is_file() else \
+def routed_netlist(directory: Path) -> Path | None:
+    """The routed netlist a build left: the adapter's nextpnr_routed.json, or the Gowin flow's <name>.routed.json."""
+    found = [directory / NEXTPNR_ROUTED] if (directory / NEXTPNR_ROUTED).is_file() else \
         sorted(directory.glob(f"*{ROUTED_SUFFIX}"))
-    if not nets or not routed:
-        return records
-    _, top = nextpnr.load_routed_netlist(routed[0].read_text(), str(routed[0]))
-    named = nextpnr.clock_sources(top, nets)
+    return found[0] if found else None
+
+
+def _clocks_named_by_source(records: list[Record], top: dict) -> list[Record]:
+    """Fmax records renamed to where their clock comes from in the routed netlist (nextpnr.clock_sources)."""
+    named = nextpnr.clock_sources(top, [r.native_name for r in records if r.resource == "fmax_mhz"])
     return [replace(r, clock=named[r.native_name]) if r.native_name in named else r for r in records]
 
 

@@ -154,8 +154,8 @@ def parse_paths(paths: Sequence[Path], device: str | None = None) -> Parsed:
             result.errors.append(f"{given}: no report files in this directory (names ending {REPORT_SUFFIXES})")
         builds = sorted({path.parent for path in files if walked and builddir.is_build_directory(path.parent)})
         for directory in builds:  # each figure once, as a run reads it
-            if builddir.verdict(directory):
-                result.notes.append(f"{directory}: does not fit: {builddir.verdict(directory)}")
+            if verdict := builddir.verdict(directory):
+                result.notes.append(f"{directory}: does not fit: {verdict}")
                 continue
             try:
                 found = builddir.read_build_directory(directory)

@@ -140,7 +140,12 @@ def parse_routed_netlist(text: str, path: str, tool: str = "nextpnr-ecp5", tool_
     """Packed ECP5 slices from nextpnr's routed netlist (``--write``): the distinct SLICE sites that hold at
     least one placed LUT4 (TRELLIS_COMB), flip-flop or RAM write port, the way Diamond counts "Number of SLICEs".
     ceil(LUT4 / 2) is only the bound a perfect packing would reach; this is what the placer did."""
-    netlist, top = load_routed_netlist(text, path)
+    return packed_slices(*load_routed_netlist(text, path), path, tool, tool_version, device)
+
+
+def packed_slices(netlist: dict, top: dict, path: str, tool: str = "nextpnr-ecp5", tool_version: str | None = None,
+                  device: str | None = None) -> list[Record]:
+    """parse_routed_netlist's count, from a netlist already loaded (load_routed_netlist)."""
     cells = top.get("cells", {})
     if not any(isinstance(cell, dict) and str(cell.get("type", "")).startswith("TRELLIS_") for cell in cells.values()):
         return []  # another family's netlist (Gowin's, read for its clock ports): no SLICE sites to count
