@@ -12,6 +12,8 @@
     robobench merge CSV...    join results tables of separate runs (CI matrix jobs) into reports/results.*
     robobench tables          the paper's Tables 1 to 4 from the store (Markdown, HTML, LaTeX, CSV)
     robobench report          plots and the one-page HTML report of reports/results.csv; --screenshot PNG
+    robobench sim APP         the app's RTL in a closed loop with a simulated robot after a ball: seeded scenes,
+                              whether and when it reached the ball, frames per second, the trajectory plot
 """
 
 from __future__ import annotations
@@ -125,6 +127,12 @@ def command_goals(args: argparse.Namespace) -> int:
     print(text, end="")
     print(f"wrote {path}")
     return 0
+
+
+def command_sim(args: argparse.Namespace) -> int:
+    from robobench.sim import cli as sim_cli  # numpy-heavy, and only this command needs it
+
+    return sim_cli.run(args)
 
 
 def _print_lines(lines: list[str]) -> None:
@@ -251,6 +259,32 @@ def parser() -> argparse.ArgumentParser:
     report.add_argument("--compare", nargs=2, default=list(DEFAULT_COMPARE), metavar="TOOLCHAIN",
                         help="the two toolchains of the Fig. 9 plot (yosys+nextpnr, diamond, vivado, quartus)")
     report.set_defaults(func=command_report)
+
+    sim = commands.add_parser("sim", help="the app's RTL in a closed loop with a simulated robot and ball",
+                              description="Run seeded scenes: the app's top level under Verilator sees camera "
+                                          "frames rendered from a simulated world and drives a simulated GoPiGo3 "
+                                          "with its SPI messages. Prints each scene and a summary, and writes the "
+                                          "top-view trajectory plot (PNG and SVG) under --out.")
+    sim.add_argument("app", metavar="APP", help="follower_1cam, follower_2cam, tracker_3cam or self_balancing")
+    sim.add_argument("--scenes", type=int, default=20, help="how many scenes (default 20)")
+    sim.add_argument("--seed", type=int, default=0, help="the scenes' seed (default 0)")
+    sim.add_argument("--kind", default="still", help="still, line, random or behind (default still)")
+    sim.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
+                     help="a Verilog parameter of follower, e.g. K_STEER=40 (repeatable)")
+    sim.add_argument("--world", action="append", default=[], metavar="NAME=VALUE",
+                     help="a parameter of the simulated robot: the followers' time_constant_s, limit_dps, servo_dps; "
+                          "self_balancing's com_height_m, wheel_radius_m, top_speed_rpm, time_constant_s, "
+                          "sample_hz, noise_deg (repeatable)")
+    sim.add_argument("--sweep", action="append", default=[], metavar="NAME=V1,V2,...",
+                     help="run the scenes at every point of a grid of one or two Verilog parameters (e.g. "
+                          "--sweep K_MAGN=50,100,150 --sweep K_STEER=15,25,40): success rate and median time to "
+                          "reach per point, as a CSV and a heat map under --out")
+    sim.add_argument("--json", action="store_true", help="each scene and the summary as a JSON line")
+    sim.add_argument("--out", type=Path, default=REPORTS / "sim", help="where the plots go (default reports/sim)")
+    sim.add_argument("--video", type=Path, metavar="GIF",
+                     help="also write an animation of the first scene: the top view beside the camera pictures")
+    sim.add_argument("-j", "--jobs", type=int, default=os.cpu_count() or 1, help="scenes in parallel")
+    sim.set_defaults(func=command_sim)
     return top
 
 

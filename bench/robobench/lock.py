@@ -19,14 +19,22 @@ LOCK_NAME = ".robobench.lock"
 @contextmanager
 def holding_the_build_tree(build_root: Path = REPOSITORY / "build") -> Iterator[None]:
     """Hold ``build_root``'s lock for the block; while another process holds it, say so once and wait."""
-    build_root.mkdir(parents=True, exist_ok=True)
-    with open(build_root / LOCK_NAME, "a+", encoding="utf-8") as lock:
+    with holding(build_root, "run"):
+        yield
+
+
+@contextmanager
+def holding(directory: Path, what: str) -> Iterator[None]:
+    """Hold ``directory``'s lock for the block, for a ``what`` (a run, a model build); while another process holds
+    it, say so once and wait."""
+    directory.mkdir(parents=True, exist_ok=True)
+    with open(directory / LOCK_NAME, "a+", encoding="utf-8") as lock:
         try:
             fcntl.flock(lock, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
             lock.seek(0)
             holder = lock.read().strip() or "unknown"
-            print(f"robobench: another run (pid {holder}) holds {build_root.name}/, waiting", file=sys.stderr,
+            print(f"robobench: another {what} (pid {holder}) holds {directory.name}/, waiting", file=sys.stderr,
                   flush=True)
             fcntl.flock(lock, fcntl.LOCK_EX)
         lock.seek(0)

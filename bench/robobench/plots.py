@@ -27,7 +27,7 @@ TREND_METRICS = (("TRELLIS_COMB", "ECP5 TRELLIS_COMB (LUT4 sites), nextpnr"), ("
                  ("ICESTORM_LC", "iCE40 ICESTORM_LC (logic cells), nextpnr"))
 
 
-def _save(figure: plt.Figure, directory: Path, name: str) -> list[Path]:
+def save_figure(figure: plt.Figure, directory: Path, name: str) -> list[Path]:
     paths = []
     for fmt in ("png", "svg"):
         buffer = io.BytesIO()
@@ -110,7 +110,7 @@ def fig9(results: pd.DataFrame, directory: Path, toolchains: tuple[str, ...] = D
     figure.suptitle(f"Resource use per app, as the paper's Fig. 9: {' vs '.join(toolchains)} (ours: rated capacity; "
                     f"published: as printed)", fontsize=10)
     figure.tight_layout(rect=(0, 0.08, 1, 0.95))
-    return _save(figure, directory, "fig9_resources")
+    return save_figure(figure, directory, "fig9_resources")
 
 
 FAMILY_CLASSES = ("logic", "flip-flops", "block RAM", "IO")
@@ -139,7 +139,7 @@ def families(results: pd.DataFrame, directory: Path) -> list[Path]:
     figure.suptitle("Each app on each family (Table 5): percent of the part, open tools (an estimate is not placed; "
                     "an empty group: no build of the app for that family)", fontsize=10)
     figure.tight_layout(rect=(0, 0.08, 1, 0.95))
-    return _save(figure, directory, "families")
+    return save_figure(figure, directory, "families")
 
 
 def fmax(results: pd.DataFrame, directory: Path) -> list[Path]:
@@ -159,7 +159,7 @@ def fmax(results: pd.DataFrame, directory: Path) -> list[Path]:
     axis.set_ylabel("MHz")
     axis.set_title("Fmax per app, target and clock", pad=28)
     figure.tight_layout()
-    return _save(figure, directory, "fmax")
+    return save_figure(figure, directory, "fmax")
 
 
 def trends(store: pd.DataFrame, directory: Path) -> list[Path]:
@@ -181,7 +181,7 @@ def trends(store: pd.DataFrame, directory: Path) -> list[Path]:
             axis.legend(fontsize="x-small")
     figure.suptitle("Trends over the recorded runs (a red ring: a run from a dirty tree)")
     figure.tight_layout()
-    return _save(figure, directory, "trends")
+    return save_figure(figure, directory, "trends")
 
 
 def write_plots(results: pd.DataFrame, store: pd.DataFrame, directory: Path,

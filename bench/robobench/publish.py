@@ -45,7 +45,7 @@ def publish(results: pd.DataFrame, reports: Path, store: pd.DataFrame, builds: p
     written += write_plots(latest, store if not store.empty else results, reports / "plots", compare)
     html_tables = [path.read_text() for path in tables if path.suffix == ".html"]
     written.append(write_report(results, html_tables, reports / "plots", reports / "baseline",
-                                reports / REPORT_NAME, builds))
+                                reports / REPORT_NAME, builds, reports / "sim"))
     return written
 
 

@@ -5,6 +5,7 @@ Chromium, when installed, renders it to a PNG (`robobench report --screenshot`):
 
 from __future__ import annotations
 
+import base64
 import html
 import shutil
 import subprocess
@@ -41,13 +42,19 @@ def _gate_html(results: pd.DataFrame, baseline: Path, builds: pd.DataFrame | Non
 
 
 def write_report(results: pd.DataFrame, tables: list[str], plots: Path, baseline: Path, path: Path,
-                 builds: pd.DataFrame | None = None) -> Path:
-    """The page: provenance, the gate, the goals, the paper's tables (as rendered to HTML) and the plots."""
+                 builds: pd.DataFrame | None = None, closed_loop: Path | None = None) -> Path:
+    """The page: provenance, the gate, the goals, the paper's tables (as rendered to HTML), the plots, and what
+    ``closed_loop`` holds of `robobench sim` (its plots inline, its animations as data URIs)."""
     svgs = [(PLOT_TITLES.get(p.stem, p.stem), _inline_svg(p)) for p in sorted(plots.glob("*.svg"))]
+    loop_svgs, loop_gifs = [], []
+    if closed_loop is not None and closed_loop.is_dir():
+        loop_svgs = [(p.stem.replace("_", " "), _inline_svg(p)) for p in sorted(closed_loop.glob("*.svg"))]
+        loop_gifs = [(p.stem.replace("_", " "), base64.b64encode(p.read_bytes()).decode("ascii"))
+                     for p in sorted(closed_loop.glob("*.gif"))]
     goals = _html_table(goal_table(results), marked="verdict")
     page = TEMPLATES.get_template("report.html.j2").render(
         provenance=provenance_line(results), summary=build_summary(builds), gate=_gate_html(results, baseline, builds),
-        goals=goals, tables=tables, plots=svgs)
+        goals=goals, tables=tables, plots=svgs, loop_plots=loop_svgs, loop_animations=loop_gifs)
     write_atomically(path, page)
     return path
 

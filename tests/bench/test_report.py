@@ -43,6 +43,18 @@ def test_the_page_is_self_contained(reports: Path) -> None:
     assert str(results["git_commit"].iloc[0]) in page
 
 
+def test_the_page_shows_the_closed_loop(tmp_path: Path) -> None:
+    """With `robobench sim`'s pictures under reports/sim (the committed ones), the page shows them inline too."""
+    shutil.copytree(REPOSITORY / "reports" / "baseline", tmp_path / "baseline")
+    shutil.copytree(REPOSITORY / "reports" / "sim", tmp_path / "sim")
+    svgs, gifs = list((tmp_path / "sim").glob("*.svg")), list((tmp_path / "sim").glob("*.gif"))
+    assert svgs and gifs
+    assert main(["report", "--results", str(REPOSITORY / "reports" / "results.csv"), "--reports", str(tmp_path)]) == 0
+    page = (tmp_path / "report.html").read_text()
+    section = page[page.index("<h2>Closed loop"):]
+    assert section.count("<svg") == len(svgs) and section.count('src="data:image/gif;base64,') == len(gifs)
+
+
 def test_the_page_shows_what_the_gate_finds(tmp_path: Path) -> None:
     """The committed run against a baseline where follower_1cam took one DP16KD fewer: the page's gate fails and
     names the regression (against its own baseline the committed run passes: the test above)."""

@@ -1,0 +1,277 @@
+# SPDX-License-Identifier: MIT
+"""The follower apps' RTL as a Verilator model that the closed loop steps a camera frame at a time.
+
+The model is the apps' own top level (``follower``, with the parameters of the app's ULX3S target) and the
+simulation clock stand-in, driven by harness/follower_loop.cpp: Python hands it each camera's frame as sensor
+bytes, it plays them on the pins and hands back the GoPiGo3 link's SPI messages. Two liberties, both stated:
+
+- DISPLAY=0: the VGA screen reads the frame buffer and feeds nothing back, so the loop leaves it out (a third
+  of the cycles' work). ``--param DISPLAY=1`` puts it back.
+- Compressed camera timing: the blanking of :meth:`Timing.small` (the app benches run the capture RTL at it), and
+  the source lines ov7670_capture drops (all but every SCALE-th) cut to DROPPED_LINE_BYTES bytes. A frame then
+  takes 165,248 cycles instead of 799,680 (follower_2cam); the capture keeps the same pixels, which
+  tests/sim/test_rtl.py checks against whole lines. The world still moves a whole sensor frame period
+  (FRAME_SECONDS) per frame, so the robot's dynamics are those of the real 30 fps camera.
+
+The model is built once per parameter set (``build/closed_loop/<app>-<key>``, the key a hash of every input),
+by default with gcc's profile-guided optimization trained on a few frames: 1.5x faster (41 instead of 27 frames/s
+for follower_2cam here), for a second compile.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import re
+import shutil
+import struct
+import subprocess
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from functools import cache
+from pathlib import Path
+
+import numpy as np
+
+from robobench.cores import REPOSITORY, hdl_include_dirs, hdl_sources, target_parameters
+from robobench.errors import RobobenchError
+from robobench.lock import holding
+from robobench.sim.ov7670 import DATASHEET, RGB444, SOURCE_HEIGHT, SOURCE_WIDTH, Timing, pixel_bytes
+from robobench.toolchain.environment import tool_environment, verilator_version
+
+HARNESS = Path(__file__).parent / "harness" / "follower_loop.cpp"
+FOLLOWER = REPOSITORY / "cores" / "apps" / "follower" / "follower.v"
+BUILD_ROOT = REPOSITORY / "build" / "closed_loop"
+TIMING = Timing.small()
+DROPPED_LINE_BYTES = 2
+CLK_HZ = 25_000_000
+FRAME_SECONDS = DATASHEET.frame_pclks() / CLK_HZ  # the sensor's own frame period at a 25 MHz XCLK: 32 ms
+APPS = ("follower_1cam", "follower_2cam", "tracker_3cam")
+BOARD_TARGET = "ulx3s"  # the app's parameters are those of its ULX3S build
+LOOP_DEFAULTS = {"DISPLAY": 0}
+VERILATOR_FLAGS = ("--cc", "--exe", "--build", "-O3", "--x-assign", "fast", "--x-initial", "fast", "--noassert",
+                   "-Wno-fatal", "-Wno-lint", "-Wno-style", "-j", "2", "-MAKEFLAGS", "OPT_FAST=-O3 OPT_GLOBAL=-O3")
+TRAINING_FRAMES = 12
+
+
+@cache
+def follower_parameters() -> frozenset[str]:
+    """The parameters follower.v declares (what ``--param`` may set)."""
+    return frozenset(re.findall(r"^\s*parameter\s+(?:integer\s+|\[[^]]*\]\s*)?(\w+)", FOLLOWER.read_text(), re.M))
+
+
+@dataclass(frozen=True)
+class RtlConfig:
+    """One app's model: its Verilog parameters, and what the harness needs to know of them."""
+
+    app: str
+    parameters: Mapping[str, int] = field(default_factory=dict)
+    profiled: bool = True  # see ModelSpec
+
+    @property
+    def cameras(self) -> int:
+        return self.parameters["FRONT"] + self.parameters.get("REAR", 0)
+
+    @property
+    def scale(self) -> int:
+        return self.parameters["SCALE"]
+
+    @property
+    def width(self) -> int:
+        return SOURCE_WIDTH // self.scale
+
+    @property
+    def height(self) -> int:
+        return SOURCE_HEIGHT // self.scale
+
+
+def app_config(app: str, overrides: Mapping[str, int] | None = None, profiled: bool = True) -> RtlConfig:
+    """The app's parameters as its ULX3S target sets them, the loop's defaults, then ``overrides``."""
+    if app not in APPS:
+        raise RobobenchError(f"robobench sim: no closed loop for {app!r}; the apps with one are {', '.join(APPS)}")
+    declared = target_parameters(f"fpga-robotics:apps:{app}", BOARD_TARGET)
+    parameters = {name: int(value["default"]) for name, value in declared.items() if "default" in value}
+    unknown = sorted(set(overrides or {}) - follower_parameters())
+    if unknown:
+        raise RobobenchError(f"robobench sim: {', '.join(unknown)} is not a parameter of {FOLLOWER.name} "
+                             f"(it declares {', '.join(sorted(follower_parameters()))})")
+    parameters.update(LOOP_DEFAULTS)
+    parameters.update(overrides or {})
+    if parameters.get("CLK_HZ", CLK_HZ) != CLK_HZ or parameters.get("CLK_IN_HZ", CLK_HZ) != CLK_HZ:
+        raise RobobenchError(f"robobench sim: the loop's clock is {CLK_HZ} Hz (the cameras' XCLK); "
+                             "CLK_HZ and CLK_IN_HZ cannot change")
+    return RtlConfig(app, parameters, profiled)
+
+
+def harness_arguments(config: RtlConfig, dropped_line_bytes: int = DROPPED_LINE_BYTES) -> list[str]:
+    t = TIMING
+    return [str(n) for n in (config.cameras, config.width, config.height, config.scale, t.h_blank, t.vsync_lines,
+                             t.back_porch_lines, t.front_porch_lines, dropped_line_bytes)]
+
+
+def training_frames(config: RtlConfig) -> bytes:
+    """The frames the instrumented model is profiled on: a red disc crossing a noisy grey picture on each camera."""
+    rng = np.random.default_rng(0)
+    requests = []
+    for step in range(TRAINING_FRAMES):
+        frames = []
+        for _ in range(config.cameras):
+            image = rng.integers(80, 160, size=(config.height, config.width, 3)).astype(np.uint8)
+            ys, xs = np.mgrid[0:config.height, 0:config.width]
+            cx = config.width * (step + 0.5) / TRAINING_FRAMES
+            image[(xs - cx) ** 2 + (ys - config.height / 2) ** 2 <= (config.height / 4) ** 2] = (230, 30, 20)
+            frames.append(pixel_bytes(image, RGB444).tobytes())
+        requests.append(b"F" + b"".join(frames))
+    return b"".join(requests) + b"Q"
+
+
+
+
+
+@dataclass(frozen=True)
+class ModelSpec:
+    """A Verilator model for a loop: the app core (its sources), the top module and its parameters, the C++
+    harness, and what the profile-guided build trains it on (the harness's arguments and requests)."""
+
+    app: str
+    top: str
+    parameters: Mapping[str, int]
+    harness: Path
+    arguments: tuple[str, ...]
+    training: Callable[[], bytes]
+    profiled: bool = True  # worth its second compile (15 s instead of 6 here) only for a model that runs long
+
+    def sources(self) -> list[Path]:
+        return [*hdl_sources(f"fpga-robotics:apps:{self.app}"), *hdl_sources("fpga-robotics:board:direct_clock")]
+
+    def include_dirs(self) -> list[Path]:
+        return hdl_include_dirs(f"fpga-robotics:apps:{self.app}")
+
+    def key(self) -> str:
+        digest = hashlib.sha256()
+        headers = sorted(p for d in self.include_dirs() for p in d.glob("*.vh"))
+        for source in [*self.sources(), self.harness, *headers]:
+            digest.update(source.name.encode() + b"\0" + source.read_bytes() + b"\0")
+        digest.update(repr((self.top, sorted(self.parameters.items()), self.arguments, VERILATOR_FLAGS,
+                            self.profiled, verilator_version())).encode())
+        digest.update(self.training())
+        return digest.hexdigest()[:16]
+
+
+def _verilate(spec: ModelSpec, directory: Path, cflags: str, ldflags: str, env: Mapping[str, str]) -> None:
+    command = ["verilator", *VERILATOR_FLAGS, "--top-module", spec.top,
+               *(f"-G{name}={value}" for name, value in spec.parameters.items()),
+               *(f"-I{path}" for path in spec.include_dirs()), *map(str, spec.sources()), str(spec.harness),
+               "-o", "loop", "-Mdir", str(directory), "-CFLAGS", cflags]
+    if ldflags:
+        command += ["-LDFLAGS", ldflags]
+    done = subprocess.run(command, capture_output=True, text=True, env=dict(env))
+    if done.returncode != 0:
+        raise RobobenchError(f"robobench sim: verilator could not build {spec.app}'s loop model:\n"
+                             f"{(done.stdout + done.stderr)[-3000:]}")
+
+
+def build(spec: ModelSpec) -> Path:
+    """The harness executable for ``spec``, built (and profiled) on first use, under build/closed_loop/."""
+    directory = BUILD_ROOT / f"{spec.app}-{spec.key()}"
+    executable = directory / "model"
+    if executable.is_file():
+        return executable
+    env = tool_environment()
+    with holding(directory, "model build"):
+        if executable.is_file():  # another process built it while this one waited
+            return executable
+        objects = directory / "obj"
+        shutil.rmtree(objects, ignore_errors=True)
+        if spec.profiled:
+            _profile(spec, objects, env)
+        else:
+            _verilate(spec, objects, "-march=native", "", env)
+        staged = directory / ".loop.tmp"
+        shutil.copy2(objects / "loop", staged)
+        staged.replace(executable)
+    return executable
+
+
+def _profile(spec: ModelSpec, objects: Path, env: Mapping[str, str]) -> None:
+    """gcc's profile-guided build: an instrumented model runs the training input, then the model is compiled
+    again with what it measured."""
+    _verilate(spec, objects, "-march=native -fprofile-generate", "-fprofile-generate", env)
+    trained = subprocess.run([str(objects / "loop"), *spec.arguments], input=spec.training(),
+                             capture_output=True)
+    if trained.returncode != 0:
+        raise RobobenchError(f"robobench sim: the loop model of {spec.app} failed on its training input "
+                             f"(exit {trained.returncode}): {trained.stderr.decode(errors='replace')[-2000:]}")
+    for stale in (*objects.glob("*.o"), *objects.glob("*.a"), objects / "loop"):
+        stale.unlink()
+    _verilate(spec, objects, "-march=native -fprofile-use -fprofile-correction -Wno-missing-profile", "", env)
+
+
+def model_spec(config: RtlConfig, dropped_line_bytes: int = DROPPED_LINE_BYTES) -> ModelSpec:
+    return ModelSpec(config.app, "follower", config.parameters, HARNESS,
+                     tuple(harness_arguments(config, dropped_line_bytes)), lambda: training_frames(config),
+                     config.profiled)
+
+
+def build_model(config: RtlConfig) -> Path:
+    """The follower loop's executable for ``config``."""
+    return build(model_spec(config))
+
+
+@dataclass(frozen=True)
+class StepReport:
+    """What one request did: the cycle count before and after, each SPI message with the cycle it ended on, the
+    LEDs after."""
+
+    start_cycle: int
+    end_cycle: int
+    messages: list[tuple[int, bytes]]
+    led: int
+
+
+class RtlRobot:
+    """A running loop model: hand it each camera's picture, frame after frame."""
+
+    def __init__(self, config: RtlConfig, dropped_line_bytes: int = DROPPED_LINE_BYTES) -> None:
+        self.config = config
+        self.cycles = 0
+        self.process = subprocess.Popen([str(build_model(config)), *harness_arguments(config, dropped_line_bytes)],
+                                        stdin=subprocess.PIPE, stdout=subprocess.PIPE)
+
+    def __enter__(self) -> RtlRobot:
+        return self
+
+    def __exit__(self, *_: object) -> None:
+        self.close()
+
+    def close(self) -> None:
+        if self.process.poll() is None:
+            self.process.stdin.write(b"Q")
+            self.process.stdin.close()
+            self.process.wait()
+
+    def frame(self, images: Sequence[np.ndarray]) -> StepReport:
+        """Play one frame: ``images`` are the cameras' (height, width, 3) 8-bit RGB pictures, camera 0 first."""
+        shape = (self.config.height, self.config.width, 3)
+        if len(images) != self.config.cameras or any(image.shape != shape for image in images):
+            raise ValueError(f"{self.config.app} needs {self.config.cameras} pictures of shape {shape}")
+        fmt = self.config.parameters.get("FORMAT", RGB444)
+        return self._request(b"F" + b"".join(pixel_bytes(image, fmt).tobytes() for image in images))
+
+    def idle(self, cycles: int) -> StepReport:
+        return self._request(b"I" + struct.pack("<I", cycles))
+
+    def _request(self, request: bytes) -> StepReport:
+        self.process.stdin.write(request)
+        self.process.stdin.flush()
+        read = self.process.stdout.read
+        header = read(12)
+        if len(header) != 12:
+            raise RobobenchError(f"robobench sim: the loop model of {self.config.app} stopped "
+                                 f"(exit {self.process.wait()})")
+        end, count = struct.unpack("<QI", header)
+        messages = []
+        for _ in range(count):
+            cycle, length = struct.unpack("<QI", read(12))
+            messages.append((cycle, read(length)))
+        start, self.cycles = self.cycles, end
+        return StepReport(start, end, messages, read(1)[0])
