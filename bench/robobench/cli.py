@@ -271,6 +271,9 @@ def parser() -> argparse.ArgumentParser:
     sim.add_argument("--kind", default="still", help="still, line, random or behind (default still)")
     sim.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                      help="a Verilog parameter of follower, e.g. K_STEER=40 (repeatable)")
+    sim.add_argument("--lighting", type=float, metavar="SCALE",
+                     help="the scenes' lighting, a factor on every colour the cameras see (default: drawn per "
+                          "scene, 0.85 to 1.1)")
     sim.add_argument("--world", action="append", default=[], metavar="NAME=VALUE",
                      help="a parameter of the simulated robot: the followers' time_constant_s, limit_dps, servo_dps; "
                           "self_balancing's com_height_m, wheel_radius_m, top_speed_rpm, time_constant_s, "

@@ -126,8 +126,8 @@ def run_sweep(args: argparse.Namespace) -> int:
         # a profile-guided build pays for its second compile in about ten scenes' frames
         config = app_config(args.app, {**base, **setting}, profiled=args.scenes >= 10)
         start = time.perf_counter()
-        results = loop.run_scenes(config, list(loop.scenes_of(config, args.scenes, args.seed, args.kind, drive)),
-                                  args.jobs)
+        scenes = loop.scenes_of(config, args.scenes, args.seed, args.kind, drive, args.lighting)
+        results = loop.run_scenes(config, list(scenes), args.jobs)
         summary = loop.summarize(results, time.perf_counter() - start)
         rows.append({**setting, "scenes": summary.scenes, "reached": summary.reached,
                      "success_rate": summary.success_rate, "median_time_to_reach_s": summary.median_time_to_reach_s})
@@ -157,7 +157,8 @@ def run(args: argparse.Namespace) -> int:
     if args.scenes < 1:
         raise RobobenchError("--scenes: at least 1")
     config = app_config(args.app, parse_parameters(args.param))
-    scenes = list(loop.scenes_of(config, args.scenes, args.seed, args.kind, world_model(DriveModel, args.world)))
+    scenes = list(loop.scenes_of(config, args.scenes, args.seed, args.kind, world_model(DriveModel, args.world),
+                                 args.lighting))
 
     def report(result: SceneResult) -> None:
         print(json.dumps({"scene": result.summary()}) if args.json else scene_line(result), flush=True)

@@ -3,10 +3,10 @@
 messages at the moments it sent them, move the world a frame period, again.
 
 A scene is seeded: the robot starts at the origin facing +x, the ball (the app's front colour, 15 cm across)
-somewhere in view 1.0 to 1.6 m away, a few balls of other colours about, the lighting 0.85 to 1.1. ``kind``:
-``still``, ``line`` (the ball rolls across at 8 cm/s), ``random`` (it wanders at up to 10 cm/s) or ``behind``
-(the ball is behind the robot, which must not chase it). Apps with a rear camera get a second ball of the rear
-colour behind the robot, rolling across, and are scored on its bearing.
+somewhere in view 1.0 to 1.6 m away, a few balls of other colours about, the lighting 0.85 to 1.1 (or as
+given). ``kind``: ``still``, ``line`` (the ball rolls across at 8 cm/s), ``random`` (it wanders at up to 10 cm/s)
+or ``behind`` (the ball is behind the robot, which must not chase it). Apps with a rear camera get a second ball
+of the rear colour behind the robot, rolling across, and are scored on its bearing.
 
 Reached: the ball's centre within REACH_FACTOR x the distance at which it fills the proximity-5 share of a frame
 (where the motor law stops), from the robot's front, before the time limit.
@@ -57,7 +57,7 @@ class Scene:
 
 
 def make_scene(config: RtlConfig, seed: int, index: int, kind: str = "still",
-               drive: DriveModel | None = None) -> Scene:
+               drive: DriveModel | None = None, lighting: float | None = None) -> Scene:
     if kind not in KINDS:
         raise ValueError(f"scene kind {kind!r}: one of {', '.join(KINDS)}")
     rng = np.random.default_rng([seed, index])
@@ -83,7 +83,8 @@ def make_scene(config: RtlConfig, seed: int, index: int, kind: str = "still",
             continue  # not in front of the target
         rgb = DISTRACTOR_RGB[rng.integers(len(DISTRACTOR_RGB))]
         balls.append(Ball(far * math.cos(where), far * math.sin(where), BALL_RADIUS_M, rgb))
-    world = World(Robot(drive=drive or DriveModel()), balls, float(rng.uniform(0.85, 1.1)),
+    drawn = float(rng.uniform(0.85, 1.1))
+    world = World(Robot(drive=drive or DriveModel()), balls, drawn if lighting is None else lighting,
                   np.random.default_rng([seed, index, 1]))
     return Scene(index, seed, kind, world)
 
@@ -207,6 +208,6 @@ def summarize(results: Sequence[SceneResult], wall_s: float) -> Summary:
                    statistics.fmean(rear) if rear else None)
 
 
-def scenes_of(config: RtlConfig, count: int, seed: int, kind: str,
-              drive: DriveModel | None = None) -> Iterator[Scene]:
-    return (make_scene(config, seed, index, kind, drive) for index in range(count))
+def scenes_of(config: RtlConfig, count: int, seed: int, kind: str, drive: DriveModel | None = None,
+              lighting: float | None = None) -> Iterator[Scene]:
+    return (make_scene(config, seed, index, kind, drive, lighting) for index in range(count))

@@ -132,27 +132,30 @@ def tilts(results: Sequence[BalanceResult], directory: Path, name: str) -> list[
 
 def sweep(app: str, table: pd.DataFrame, axes: list[str], directory: Path, name: str) -> list[Path]:
     """A sweep's success rate and median time to reach: heat maps over two parameters, lines over one."""
-    figure, panels = plt.subplots(1, 2, figsize=(10, 4))
+    figure, panels = plt.subplots(1, 2, figsize=(11, 4), layout="constrained")
     for panel, column, label in zip(panels, ("success_rate", "median_time_to_reach_s"),
                                     ("success rate", "median time to reach, s"), strict=True):
+        panel.set_title(f"{app}: {label}", fontsize=9)
         if len(axes) == 1:
             panel.plot(table[axes[0]], table[column], marker="o")
             panel.set_xlabel(axes[0])
             panel.set_ylabel(label)
             panel.grid(alpha=0.3)
-        else:
-            grid = table.pivot(index=axes[1], columns=axes[0], values=column).astype(float)
-            image = panel.imshow(grid.to_numpy(), origin="lower", aspect="auto",
-                                 cmap="viridis" if column == "success_rate" else "viridis_r")
-            panel.set_xticks(range(len(grid.columns)), [str(c) for c in grid.columns])
-            panel.set_yticks(range(len(grid.index)), [str(i) for i in grid.index])
-            panel.set_xlabel(axes[0])
-            panel.set_ylabel(axes[1])
-            for (row, col), value in np.ndenumerate(grid.to_numpy()):
-                text = "-" if np.isnan(value) else (f"{value:.0%}" if column == "success_rate" else f"{value:.1f}")
-                panel.text(col, row, text, ha="center", va="center", color="w", fontsize=8)
-            figure.colorbar(image, ax=panel, label=label)
-        panel.set_title(f"{app}: {label}", fontsize=9)
+            continue
+        grid = table.pivot(index=axes[1], columns=axes[0], values=column).astype(float)
+        values = grid.to_numpy()
+        rate = column == "success_rate"
+        image = panel.imshow(values, origin="lower", aspect="auto", cmap="viridis" if rate else "viridis_r",
+                             vmin=0.0 if rate else None, vmax=1.0 if rate else None)
+        panel.set_xticks(range(len(grid.columns)), [str(c) for c in grid.columns])
+        panel.set_yticks(range(len(grid.index)), [str(i) for i in grid.index])
+        panel.set_xlabel(axes[0])
+        panel.set_ylabel(axes[1])
+        for (row, col), value in np.ndenumerate(values):
+            text = "-" if np.isnan(value) else (f"{value:.0%}" if rate else f"{value:.1f}")
+            light = not np.isnan(value) and image.norm(value) > 0.6 if rate else image.norm(value) < 0.4
+            panel.text(col, row, text, ha="center", va="center", fontsize=9, color="k" if light else "w")
+        figure.colorbar(image, ax=panel, label=label)
     return save_figure(figure, directory, name)
 
 

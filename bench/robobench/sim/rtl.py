@@ -26,7 +26,7 @@ import shutil
 import struct
 import subprocess
 from collections.abc import Callable, Mapping, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from functools import cache
 from pathlib import Path
 
@@ -54,9 +54,21 @@ TRAINING_FRAMES = 12
 
 
 @cache
-def follower_parameters() -> frozenset[str]:
-    """The parameters follower.v declares (what ``--param`` may set)."""
-    return frozenset(re.findall(r"^\s*parameter\s+(?:integer\s+|\[[^]]*\]\s*)?(\w+)", FOLLOWER.read_text(), re.M))
+def follower_parameters() -> dict[str, int | None]:
+    """The parameters follower.v declares (what ``--param`` may set), with their defaults where those are plain
+    numbers (``100``, ``25_000_000``, ``3'b100``)."""
+    declared = re.findall(r"^\s*parameter\s+(?:integer\s+|\[[^]]*\]\s*)?(\w+)\s*=\s*([^,\n]+?)\s*,?\s*$",
+                          FOLLOWER.read_text(), re.M)
+    return {name: _number(value) for name, value in declared}
+
+
+def _number(verilog: str) -> int | None:
+    plain = re.fullmatch(r"(\d[\d_]*)|\d*'([bdh])([0-9a-fA-F_]+)", verilog.strip())
+    if plain is None:
+        return None
+    if plain.group(1):
+        return int(plain.group(1).replace("_", ""))
+    return int(plain.group(3).replace("_", ""), {"b": 2, "d": 10, "h": 16}[plain.group(2)])
 
 
 @dataclass(frozen=True)
@@ -90,12 +102,16 @@ def app_config(app: str, overrides: Mapping[str, int] | None = None, profiled: b
         raise RobobenchError(f"robobench sim: no closed loop for {app!r}; the apps with one are {', '.join(APPS)}")
     declared = target_parameters(f"fpga-robotics:apps:{app}", BOARD_TARGET)
     parameters = {name: int(value["default"]) for name, value in declared.items() if "default" in value}
-    unknown = sorted(set(overrides or {}) - follower_parameters())
+    unknown = sorted(set(overrides or {}) - set(follower_parameters()))
     if unknown:
         raise RobobenchError(f"robobench sim: {', '.join(unknown)} is not a parameter of {FOLLOWER.name} "
                              f"(it declares {', '.join(sorted(follower_parameters()))})")
     parameters.update(LOOP_DEFAULTS)
     parameters.update(overrides or {})
+    for name, value in list(parameters.items()):  # a default set by hand is the same model: one build serves both
+        if "default" not in declared.get(name, {}) and name not in LOOP_DEFAULTS \
+                and follower_parameters().get(name) == value:
+            del parameters[name]
     if parameters.get("CLK_HZ", CLK_HZ) != CLK_HZ or parameters.get("CLK_IN_HZ", CLK_HZ) != CLK_HZ:
         raise RobobenchError(f"robobench sim: the loop's clock is {CLK_HZ} Hz (the cameras' XCLK); "
                              "CLK_HZ and CLK_IN_HZ cannot change")
@@ -171,9 +187,12 @@ def _verilate(spec: ModelSpec, directory: Path, cflags: str, ldflags: str, env: 
 
 
 def build(spec: ModelSpec) -> Path:
-    """The harness executable for ``spec``, built (and profiled) on first use, under build/closed_loop/."""
-    directory = BUILD_ROOT / f"{spec.app}-{spec.key()}"
-    executable = directory / "model"
+    """The harness executable for ``spec``, built (and profiled) on first use, under build/closed_loop/. Where only
+    a plain build is asked for and the profiled one exists, that serves: the same model, faster."""
+    if not spec.profiled and (faster := _executable(replace(spec, profiled=True))).is_file():
+        return faster
+    executable = _executable(spec)
+    directory = executable.parent
     if executable.is_file():
         return executable
     env = tool_environment()
@@ -190,6 +209,10 @@ def build(spec: ModelSpec) -> Path:
         shutil.copy2(objects / "loop", staged)
         staged.replace(executable)
     return executable
+
+
+def _executable(spec: ModelSpec) -> Path:
+    return BUILD_ROOT / f"{spec.app}-{spec.key()}" / "model"
 
 
 def _profile(spec: ModelSpec, objects: Path, env: Mapping[str, str]) -> None:
