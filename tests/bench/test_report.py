@@ -22,6 +22,7 @@ from robobench.report import CHROMIUM
 def reports(tmp_path_factory) -> Path:
     out = tmp_path_factory.mktemp("reports")
     shutil.copytree(REPOSITORY / "reports" / "baseline", out / "baseline")
+    shutil.copytree(REPOSITORY / "reports" / "sim", out / "sim")  # `robobench sim`'s committed pictures
     assert main(["report", "--results", str(REPOSITORY / "reports" / "results.csv"), "--reports", str(out)]) == 0
     return out
 
@@ -36,21 +37,19 @@ def test_every_plot_in_both_formats(reports: Path) -> None:
 
 def test_the_page_is_self_contained(reports: Path) -> None:
     page = (reports / "report.html").read_text()
-    assert page.count("<svg") == 4 and page.count('class="paper-table"') == 5
+    run = page[:page.index("<h2>Closed loop")]
+    assert run.count("<svg") == 4 and page.count('class="paper-table"') == 5
     assert "Regression gate" in page and "PASS" in page  # the committed run against its own baseline
     assert not re.search(r'(src|href)="(https?:|file:|/)', page), "nothing fetched when the page opens"
     results = pd.read_csv(REPOSITORY / "reports" / "results.csv")
     assert str(results["git_commit"].iloc[0]) in page
 
 
-def test_the_page_shows_the_closed_loop(tmp_path: Path) -> None:
+def test_the_page_shows_the_closed_loop(reports: Path) -> None:
     """With `robobench sim`'s pictures under reports/sim (the committed ones), the page shows them inline too."""
-    shutil.copytree(REPOSITORY / "reports" / "baseline", tmp_path / "baseline")
-    shutil.copytree(REPOSITORY / "reports" / "sim", tmp_path / "sim")
-    svgs, gifs = list((tmp_path / "sim").glob("*.svg")), list((tmp_path / "sim").glob("*.gif"))
+    svgs, gifs = list((reports / "sim").glob("*.svg")), list((reports / "sim").glob("*.gif"))
     assert svgs and gifs
-    assert main(["report", "--results", str(REPOSITORY / "reports" / "results.csv"), "--reports", str(tmp_path)]) == 0
-    page = (tmp_path / "report.html").read_text()
+    page = (reports / "report.html").read_text()
     section = page[page.index("<h2>Closed loop"):]
     assert section.count("<svg") == len(svgs) and section.count('src="data:image/gif;base64,') == len(gifs)
 

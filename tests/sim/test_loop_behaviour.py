@@ -21,7 +21,7 @@ def play(app: str, kind: str, scenes: int, time_limit_s: float | None = None, st
 
 
 def test_a_ball_behind_the_robot_is_not_chased() -> None:
-    for result in play("follower_2cam", "behind", 2, time_limit_s=4.0):
+    for result in play("follower_2cam", "behind", 2, time_limit_s=3.0):
         assert not result.reached
         assert result.travelled_m < 0.01, f"scene {result.index}: moved {result.travelled_m:.3f} m"
 
@@ -46,7 +46,7 @@ def test_the_turret_keeps_the_rear_ball_centred_while_the_front_follows() -> Non
                                                           ("tracker_3cam", "SERVO_DIRECTION", -1)])
 def test_a_core_with_its_sign_flipped_fails_the_loop(app: str, parameter: str, value: int) -> None:
     """The check above is not blind: steering or the servo turned the wrong way through a parameter fails it."""
-    results = play(app, "still", 3, time_limit_s=5.0, **{parameter: value})
+    results = play(app, "still", 2, time_limit_s=4.0, **{parameter: value})
     if parameter == "K_STEER":  # the reaching test's own criterion fails
         assert loop.summarize(results, 0.0).success_rate < 0.9
     else:

@@ -34,12 +34,16 @@ class Mount:
     on_servo: bool = False
 
 
+FRONT = Mount(0.09, 0.0, 0.10, 0.0)  # the one front camera; also where the robot's front is measured from
+
+
 def mounts(front: int, rear: int) -> list[Mount]:
     """The cameras of an app, in the order of its camera ports."""
     if front == 1:
-        cameras = [Mount(0.09, 0.0, 0.10, 0.0)]
+        cameras = [FRONT]
     else:
-        cameras = [Mount(0.09, 0.02, 0.10, HFOV / 2), Mount(0.09, -0.02, 0.10, -HFOV / 2)]
+        cameras = [Mount(FRONT.forward_m, 0.02, FRONT.height_m, HFOV / 2),
+                   Mount(FRONT.forward_m, -0.02, FRONT.height_m, -HFOV / 2)]
     if rear:
         cameras.append(Mount(-0.08, 0.0, 0.12, math.pi, on_servo=True))
     return cameras

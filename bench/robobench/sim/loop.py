@@ -24,6 +24,7 @@ from itertools import pairwise
 
 import numpy as np
 
+from robobench.errors import RobobenchError
 from robobench.sim import camera, gopigo3
 from robobench.sim.rtl import CLK_HZ, FRAME_SECONDS, RtlConfig, RtlRobot, build_model
 from robobench.sim.world import Ball, DriveModel, Robot, World
@@ -65,7 +66,8 @@ def make_scene(config: RtlConfig, seed: int, index: int, kind: str = "still",
     half_view = camera.HFOV / 2 * front
     distance = rng.uniform(1.0, 1.6)
     angle = math.pi + rng.uniform(-0.6, 0.6) if kind == "behind" else rng.uniform(-0.8, 0.8) * half_view
-    ball = Ball(0.09 + distance * math.cos(angle), distance * math.sin(angle), BALL_RADIUS_M, FRONT_RGB)
+    ball = Ball(camera.FRONT.forward_m + distance * math.cos(angle), distance * math.sin(angle), BALL_RADIUS_M,
+                FRONT_RGB)
     across = rng.choice([-1.0, 1.0])
     if kind == "line":
         ball.motion, ball.vx, ball.vy = "line", -0.08 * across * math.sin(angle), 0.08 * across * math.cos(angle)
@@ -115,8 +117,7 @@ class SceneResult:
 
 
 def front_distance(robot: Robot, ball: Ball) -> float:
-    x = robot.x + 0.09 * math.cos(robot.heading)
-    y = robot.y + 0.09 * math.sin(robot.heading)
+    x, y, _ = camera.pose(robot, camera.FRONT)
     return math.hypot(ball.x - x, ball.y - y)
 
 
@@ -128,7 +129,7 @@ def run_scene(config: RtlConfig, scene: Scene, record_pictures: bool = False,
     rear_ball = world.balls[1] if config.parameters.get("REAR", 0) else None
     reach = reach_distance(config)
     path, balls, pictures, rear_errors, in_view, pans = [], [[] for _ in world.balls], [], [], [], []
-    front, half_view = camera.Mount(0.09, 0.0, 0.10, 0.0), camera.HFOV / 2 * config.parameters["FRONT"]
+    half_view = camera.HFOV / 2 * config.parameters["FRONT"]
     reached_at: float | None = None
     start = time.perf_counter()
     frames = 0
@@ -144,7 +145,11 @@ def run_scene(config: RtlConfig, scene: Scene, record_pictures: bool = False,
                 at = (cycle - report.start_cycle) / CLK_HZ
                 world.advance(at - moved)
                 moved = at
-                robot.command(gopigo3.decode(message))
+                try:
+                    robot.command(gopigo3.decode(message))
+                except gopigo3.MessageError as error:
+                    raise RobobenchError(f"robobench sim: {config.app}, scene {scene.index}, frame {frames}: the RTL "
+                                         f"sent a message the GoPiGo3 would not take: {error}") from None
             world.advance(FRAME_SECONDS - moved)
             now = frame_start + FRAME_SECONDS
             frames += 1
@@ -153,7 +158,7 @@ def run_scene(config: RtlConfig, scene: Scene, record_pictures: bool = False,
             for track, ball in zip(balls, world.balls, strict=True):
                 track.append((ball.x, ball.y))
             if now >= SETTLE_S:
-                in_view.append(abs(camera.bearing(robot, front, target)) < half_view)
+                in_view.append(abs(camera.bearing(robot, camera.FRONT, target)) < half_view)
                 if rear_ball is not None:
                     rear_errors.append(abs(math.degrees(camera.bearing(robot, mounts[-1], rear_ball))))
             if reached_at is None and front_distance(robot, target) <= reach:

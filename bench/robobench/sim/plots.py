@@ -18,6 +18,7 @@ from robobench.sim import camera
 from robobench.sim.balance import FALLEN_DEG, BalanceResult
 from robobench.sim.loop import SceneResult
 from robobench.sim.rtl import RtlConfig
+from robobench.sim.world import Robot
 
 VIEW_CONE_M = 2.0
 
@@ -25,11 +26,7 @@ VIEW_CONE_M = 2.0
 def trajectories(config: RtlConfig, results: Sequence[SceneResult], directory: Path, name: str) -> list[Path]:
     figure, axes = plt.subplots(figsize=(7, 6))
     mounts = camera.mounts(config.parameters["FRONT"], config.parameters.get("REAR", 0))
-    for mount in mounts:  # every scene starts at the origin facing +x
-        x, y, yaw = mount.forward_m, mount.left_m, mount.yaw
-        half = math.degrees(camera.HFOV / 2)
-        axes.add_patch(Wedge((x, y), VIEW_CONE_M, math.degrees(yaw) - half, math.degrees(yaw) + half,
-                             alpha=0.08, color="tab:blue", linewidth=0, antialiased=False))
+    _view_cones(axes, mounts, (0.0, 0.0, 0.0), alpha=0.08)  # every scene starts at the origin facing +x
     for result in results:
         xs, ys = [p[0] for p in result.path], [p[1] for p in result.path]
         colour = "tab:green" if result.reached else "tab:red"
@@ -53,19 +50,14 @@ def trajectories(config: RtlConfig, results: Sequence[SceneResult], directory: P
     return save_figure(figure, directory, name)
 
 
-def _view_cones(axes, mounts, robot_pose: tuple[float, float, float], pan: float = 0.0) -> list:
+def _view_cones(axes, mounts, robot_pose: tuple[float, float, float], pan: float = 0.0, alpha: float = 0.12) -> None:
     """Wedges of the cameras' fields of view from the robot's pose (x, y, heading)."""
-    x0, y0, heading = robot_pose
-    cos, sin = math.cos(heading), math.sin(heading)
+    robot = Robot(x=robot_pose[0], y=robot_pose[1], heading=robot_pose[2], pan=pan)
     half = math.degrees(camera.HFOV / 2)
-    patches = []
     for mount in mounts:
-        x = x0 + mount.forward_m * cos - mount.left_m * sin
-        y = y0 + mount.forward_m * sin + mount.left_m * cos
-        yaw = math.degrees(heading + mount.yaw - (pan if mount.on_servo else 0.0))
-        patches.append(axes.add_patch(Wedge((x, y), VIEW_CONE_M, yaw - half, yaw + half, alpha=0.12,
-                                            color="tab:blue", linewidth=0, antialiased=False)))
-    return patches
+        x, y, yaw = camera.pose(robot, mount)
+        axes.add_patch(Wedge((x, y), VIEW_CONE_M, math.degrees(yaw) - half, math.degrees(yaw) + half, alpha=alpha,
+                             color="tab:blue", linewidth=0, antialiased=False))
 
 
 def animation(config: RtlConfig, result: SceneResult, path: Path, every: int = 3) -> Path:

@@ -1,16 +1,17 @@
 # SPDX-License-Identifier: MIT
-"""The follower apps' RTL as a Verilator model that the closed loop steps a camera frame at a time.
+"""The apps' RTL as Verilator models the closed loop steps: here the followers, a camera frame at a time (the
+self-balancing robot's is in balance.py; both are built by :func:`build`).
 
 The model is the apps' own top level (``follower``, with the parameters of the app's ULX3S target) and the
 simulation clock stand-in, driven by harness/follower_loop.cpp: Python hands it each camera's frame as sensor
 bytes, it plays them on the pins and hands back the GoPiGo3 link's SPI messages. Two liberties, both stated:
 
-- DISPLAY=0: the VGA screen reads the frame buffer and feeds nothing back, so the loop leaves it out (a third
-  of the cycles' work). ``--param DISPLAY=1`` puts it back.
+- DISPLAY=0: the VGA screen reads the frame buffer and feeds nothing back, so the loop leaves it out (and
+  the evaluation it costs every cycle). ``--param DISPLAY=1`` puts it back.
 - Compressed camera timing: the blanking of :meth:`Timing.small` (the app benches run the capture RTL at it), and
   the source lines ov7670_capture drops (all but every SCALE-th) cut to DROPPED_LINE_BYTES bytes. A frame then
   takes 165,248 cycles instead of 799,680 (follower_2cam); the capture keeps the same pixels, which
-  tests/sim/test_rtl.py checks against whole lines. The world still moves a whole sensor frame period
+  tests/sim/test_harness.py checks against whole lines. The world still moves a whole sensor frame period
   (FRAME_SECONDS) per frame, so the robot's dynamics are those of the real 30 fps camera.
 
 The model is built once per parameter set (``build/closed_loop/<app>-<key>``, the key a hash of every input),
