@@ -133,6 +133,11 @@ def test_robobench_sim_says_what_is_wrong(arguments: list[str], says: str, capsy
     assert says in capsys.readouterr().err
 
 
+def test_a_self_balancing_parameter_is_checked_too(capsys) -> None:
+    assert main(["sim", "self_balancing", "--param", "K_STEER=1"]) == 2
+    assert "K_STEER is not a parameter of self_balancing.v (it declares BAUD, CLK_HZ" in capsys.readouterr().err
+
+
 def test_a_sweep_compares_the_points_on_the_same_scenes(tmp_path, capsys) -> None:
     """Steering the wrong way and the right way over the same seeded scenes: the CSV has both points, and the right
     way reaches more often."""

@@ -27,9 +27,9 @@ from pathlib import Path
 
 import numpy as np
 
-from robobench.cores import target_parameters
+from robobench.cores import REPOSITORY, target_parameters
 from robobench.errors import RobobenchError
-from robobench.sim.rtl import ModelSpec, build
+from robobench.sim.rtl import ModelSpec, build, check_parameters
 
 APP = "self_balancing"
 HARNESS = Path(__file__).parent / "harness" / "balance_loop.cpp"
@@ -81,6 +81,7 @@ def imu_bytes(angle_deg: float) -> tuple[int, int]:
 
 
 def app_parameters(overrides: Mapping[str, int] | None = None) -> dict[str, int]:
+    check_parameters(overrides or {}, REPOSITORY / "cores" / "apps" / APP / f"{APP}.v")
     declared = target_parameters(f"fpga-robotics:apps:{APP}", BOARD_TARGET)
     parameters = {**DEFAULTS, **{n: int(v["default"]) for n, v in declared.items() if "default" in v}}
     parameters.update(overrides or {})
@@ -128,7 +129,7 @@ class BalanceRtl:
         self.process.stdin.flush()
         reply = self.process.stdout.read(25)
         if len(reply) != 25:
-            raise RobobenchError(f"robobench sim: the {APP} loop model stopped (exit {self.process.wait()})")
+            raise RobobenchError(f"the {APP} loop model stopped (exit {self.process.wait()})")
         _, left, right, _ = struct.unpack("<QqqB", reply)
         return left / self.period, right / self.period
 

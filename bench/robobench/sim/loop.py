@@ -148,7 +148,7 @@ def run_scene(config: RtlConfig, scene: Scene, record_pictures: bool = False,
                 try:
                     robot.command(gopigo3.decode(message))
                 except gopigo3.MessageError as error:
-                    raise RobobenchError(f"robobench sim: {config.app}, scene {scene.index}, frame {frames}: the RTL "
+                    raise RobobenchError(f"{config.app}, scene {scene.index}, frame {frames}: the RTL "
                                          f"sent a message the GoPiGo3 would not take: {error}") from None
             world.advance(FRAME_SECONDS - moved)
             now = frame_start + FRAME_SECONDS

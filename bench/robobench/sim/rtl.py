@@ -55,12 +55,23 @@ TRAINING_FRAMES = 12
 
 
 @cache
-def follower_parameters() -> dict[str, int | None]:
-    """The parameters follower.v declares (what ``--param`` may set), with their defaults where those are plain
+def declared_parameters(verilog: Path) -> dict[str, int | None]:
+    """The parameters a top module declares (what ``--param`` may set), with their defaults where those are plain
     numbers (``100``, ``25_000_000``, ``3'b100``)."""
     declared = re.findall(r"^\s*parameter\s+(?:integer\s+|\[[^]]*\]\s*)?(\w+)\s*=\s*([^,\n]+?)\s*,?\s*$",
-                          FOLLOWER.read_text(), re.M)
+                          verilog.read_text(), re.M)
     return {name: _number(value) for name, value in declared}
+
+
+def follower_parameters() -> dict[str, int | None]:
+    return declared_parameters(FOLLOWER)
+
+
+def check_parameters(overrides: Mapping[str, int], verilog: Path) -> None:
+    unknown = sorted(set(overrides) - set(declared_parameters(verilog)))
+    if unknown:
+        raise RobobenchError(f"{', '.join(unknown)} is not a parameter of {verilog.name} "
+                             f"(it declares {', '.join(sorted(declared_parameters(verilog)))})")
 
 
 def _number(verilog: str) -> int | None:
@@ -100,13 +111,10 @@ class RtlConfig:
 def app_config(app: str, overrides: Mapping[str, int] | None = None, profiled: bool = True) -> RtlConfig:
     """The app's parameters as its ULX3S target sets them, the loop's defaults, then ``overrides``."""
     if app not in APPS:
-        raise RobobenchError(f"robobench sim: no closed loop for {app!r}; the apps with one are {', '.join(APPS)}")
+        raise RobobenchError(f"no closed loop for {app!r}; the apps with one are {', '.join(APPS)} and self_balancing")
     declared = target_parameters(f"fpga-robotics:apps:{app}", BOARD_TARGET)
     parameters = {name: int(value["default"]) for name, value in declared.items() if "default" in value}
-    unknown = sorted(set(overrides or {}) - set(follower_parameters()))
-    if unknown:
-        raise RobobenchError(f"robobench sim: {', '.join(unknown)} is not a parameter of {FOLLOWER.name} "
-                             f"(it declares {', '.join(sorted(follower_parameters()))})")
+    check_parameters(overrides or {}, FOLLOWER)
     parameters.update(LOOP_DEFAULTS)
     parameters.update(overrides or {})
     for name, value in list(parameters.items()):  # a default set by hand is the same model: one build serves both
@@ -114,7 +122,7 @@ def app_config(app: str, overrides: Mapping[str, int] | None = None, profiled: b
                 and follower_parameters().get(name) == value:
             del parameters[name]
     if parameters.get("CLK_HZ", CLK_HZ) != CLK_HZ or parameters.get("CLK_IN_HZ", CLK_HZ) != CLK_HZ:
-        raise RobobenchError(f"robobench sim: the loop's clock is {CLK_HZ} Hz (the cameras' XCLK); "
+        raise RobobenchError(f"the loop's clock is {CLK_HZ} Hz (the cameras' XCLK); "
                              "CLK_HZ and CLK_IN_HZ cannot change")
     return RtlConfig(app, parameters, profiled)
 
@@ -183,7 +191,7 @@ def _verilate(spec: ModelSpec, directory: Path, cflags: str, ldflags: str, env: 
         command += ["-LDFLAGS", ldflags]
     done = subprocess.run(command, capture_output=True, text=True, env=dict(env))
     if done.returncode != 0:
-        raise RobobenchError(f"robobench sim: verilator could not build {spec.app}'s loop model:\n"
+        raise RobobenchError(f"verilator could not build {spec.app}'s loop model:\n"
                              f"{(done.stdout + done.stderr)[-3000:]}")
 
 
@@ -223,7 +231,7 @@ def _profile(spec: ModelSpec, objects: Path, env: Mapping[str, str]) -> None:
     trained = subprocess.run([str(objects / "loop"), *spec.arguments], input=spec.training(),
                              capture_output=True)
     if trained.returncode != 0:
-        raise RobobenchError(f"robobench sim: the loop model of {spec.app} failed on its training input "
+        raise RobobenchError(f"the loop model of {spec.app} failed on its training input "
                              f"(exit {trained.returncode}): {trained.stderr.decode(errors='replace')[-2000:]}")
     for stale in (*objects.glob("*.o"), *objects.glob("*.a"), objects / "loop"):
         stale.unlink()
@@ -290,7 +298,7 @@ class RtlRobot:
         read = self.process.stdout.read
         header = read(12)
         if len(header) != 12:
-            raise RobobenchError(f"robobench sim: the loop model of {self.config.app} stopped "
+            raise RobobenchError(f"the loop model of {self.config.app} stopped "
                                  f"(exit {self.process.wait()})")
         end, count = struct.unpack("<QI", header)
         messages = []
