@@ -18,18 +18,15 @@ from __future__ import annotations
 
 import math
 import struct
-import subprocess
 import time
 from collections.abc import Callable, Mapping
-from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, fields
 from pathlib import Path
 
 import numpy as np
 
 from robobench.cores import REPOSITORY, target_parameters
-from robobench.errors import RobobenchError
-from robobench.sim.rtl import ModelSpec, build, check_parameters
+from robobench.sim.rtl import HarnessProcess, ModelSpec, build, check_parameters, in_order
 
 APP = "self_balancing"
 HARNESS = Path(__file__).parent / "harness" / "balance_loop.cpp"
@@ -112,32 +109,21 @@ class BalanceResult:
     trace: list[tuple[float, float]] = field(repr=False, default_factory=list)  # (t, lean in degrees)
 
     def summary(self) -> dict[str, object]:
-        return {name: getattr(self, name) for name in self.__dataclass_fields__ if name != "trace"}
+        return {f.name: getattr(self, f.name) for f in fields(self) if f.repr}  # the trace is repr=False
 
 
-class BalanceRtl:
+class BalanceRtl(HarnessProcess):
     """A running self_balancing model: one IMU sample in, the two bridges' mean outputs over its period out."""
 
     def __init__(self, parameters: Mapping[str, int], sample_hz: int, profiled: bool = True) -> None:
         spec = model_spec(parameters, profiled)
+        super().__init__(APP, build(spec), spec.arguments)
         self.period = parameters["CLK_HZ"] // sample_hz
-        self.process = subprocess.Popen([str(build(spec)), *spec.arguments], stdin=subprocess.PIPE,
-                                        stdout=subprocess.PIPE)
 
     def sample(self, angle_deg: float) -> tuple[float, float]:
-        self.process.stdin.write(b"S" + bytes(imu_bytes(angle_deg)) + struct.pack("<I", self.period))
-        self.process.stdin.flush()
-        reply = self.process.stdout.read(25)
-        if len(reply) != 25:
-            raise RobobenchError(f"the {APP} loop model stopped (exit {self.process.wait()})")
-        _, left, right, _ = struct.unpack("<QqqB", reply)
+        self.send(b"S" + bytes(imu_bytes(angle_deg)) + struct.pack("<I", self.period))
+        _, left, right, _ = struct.unpack("<QqqB", self.read(25))
         return left / self.period, right / self.period
-
-    def close(self) -> None:
-        if self.process.poll() is None:
-            self.process.stdin.write(b"Q")
-            self.process.stdin.close()
-            self.process.wait()
 
 
 def start_tilts(count: int, seed: int) -> list[float]:
@@ -151,13 +137,8 @@ def run_balances(parameters: Mapping[str, int], tilts: list[float], seed: int, j
                  model: BalanceModel | None = None) -> list[BalanceResult]:
     """One run per start tilt, ``jobs`` at a time, in order."""
     build(model_spec(parameters))  # once, before the runs start in parallel
-    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
-        runs = pool.map(lambda k: run_balance(parameters, k, tilts[k], seed=seed, model=model), range(len(tilts)))
-        results = []
-        for result in runs:
-            on_result(result)
-            results.append(result)
-        return results
+    return in_order(range(len(tilts)), lambda k: run_balance(parameters, k, tilts[k], seed=seed, model=model), jobs,
+                    on_result)
 
 
 def run_balance(parameters: Mapping[str, int], index: int, start_tilt_deg: float, seconds: float = RUN_SECONDS,
@@ -165,10 +146,9 @@ def run_balance(parameters: Mapping[str, int], index: int, start_tilt_deg: float
     model = model or BalanceModel()
     rng = np.random.default_rng([seed, index])
     robot = Pendulum(model, theta=math.radians(start_tilt_deg))
-    rtl = BalanceRtl(parameters, model.sample_hz, profiled)
     dt = 1 / model.sample_hz
     trace, fell_at, start = [], None, time.perf_counter()
-    try:
+    with BalanceRtl(parameters, model.sample_hz, profiled) as rtl:
         for k in range(round(seconds * model.sample_hz)):
             lean = math.degrees(robot.theta)
             left, right = rtl.sample(parameters["SETPOINT"] / 100 - lean + rng.normal(0, model.noise_deg))
@@ -177,7 +157,5 @@ def run_balance(parameters: Mapping[str, int], index: int, start_tilt_deg: float
             if abs(trace[-1][1]) > FALLEN_DEG:
                 fell_at = trace[-1][0]
                 break
-    finally:
-        rtl.close()
     return BalanceResult(index, start_tilt_deg, fell_at is None, fell_at, max(abs(t[1]) for t in trace), robot.x,
                          trace[-1][0], time.perf_counter() - start, trace)

@@ -18,7 +18,6 @@ import math
 import statistics
 import time
 from collections.abc import Callable, Collection, Iterator, Sequence
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field, fields
 from itertools import pairwise
 
@@ -26,7 +25,7 @@ import numpy as np
 
 from robobench.errors import RobobenchError
 from robobench.sim import camera, gopigo3
-from robobench.sim.rtl import CLK_HZ, FRAME_SECONDS, RtlConfig, RtlRobot, build_model
+from robobench.sim.rtl import CLK_HZ, FRAME_SECONDS, RtlConfig, RtlRobot, build_model, in_order
 from robobench.sim.world import Ball, DriveModel, Robot, World
 
 KINDS = ("still", "line", "random", "behind")
@@ -183,12 +182,7 @@ def run_scenes(config: RtlConfig, scenes: Sequence[Scene], jobs: int = 2,
     def play(scene: Scene) -> SceneResult:
         return run_scene(config, scene, scene.index in record_pictures_of, stop_when_reached)
 
-    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
-        results = []
-        for result in pool.map(play, scenes):
-            on_result(result)
-            results.append(result)
-        return results
+    return in_order(scenes, play, jobs, on_result)
 
 
 @dataclass(frozen=True)

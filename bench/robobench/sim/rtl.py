@@ -27,9 +27,11 @@ import shutil
 import struct
 import subprocess
 from collections.abc import Callable, Mapping, Sequence
+from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field, replace
 from functools import cache
 from pathlib import Path
+from typing import TypeVar
 
 import numpy as np
 
@@ -52,6 +54,7 @@ LOOP_DEFAULTS = {"DISPLAY": 0}
 VERILATOR_FLAGS = ("--cc", "--exe", "--build", "-O3", "--x-assign", "fast", "--x-initial", "fast", "--noassert",
                    "-Wno-fatal", "-Wno-lint", "-Wno-style", "-j", "2", "-MAKEFLAGS", "OPT_FAST=-O3 OPT_GLOBAL=-O3")
 TRAINING_FRAMES = 12
+T, R = TypeVar("T"), TypeVar("R")
 
 
 @cache
@@ -260,16 +263,14 @@ class StepReport:
     led: int
 
 
-class RtlRobot:
-    """A running loop model: hand it each camera's picture, frame after frame."""
+class HarnessProcess:
+    """A running harness (harness/*.cpp): requests go to its stdin, replies come from its stdout, 'Q' stops it."""
 
-    def __init__(self, config: RtlConfig, dropped_line_bytes: int = DROPPED_LINE_BYTES) -> None:
-        self.config = config
-        self.cycles = 0
-        self.process = subprocess.Popen([str(build_model(config)), *harness_arguments(config, dropped_line_bytes)],
-                                        stdin=subprocess.PIPE, stdout=subprocess.PIPE)
+    def __init__(self, app: str, executable: Path, arguments: Sequence[str]) -> None:
+        self.app = app
+        self.process = subprocess.Popen([str(executable), *arguments], stdin=subprocess.PIPE, stdout=subprocess.PIPE)
 
-    def __enter__(self) -> RtlRobot:
+    def __enter__(self) -> HarnessProcess:
         return self
 
     def __exit__(self, *_: object) -> None:
@@ -280,6 +281,40 @@ class RtlRobot:
             self.process.stdin.write(b"Q")
             self.process.stdin.close()
             self.process.wait()
+
+    def send(self, request: bytes) -> None:
+        self.process.stdin.write(request)
+        self.process.stdin.flush()
+
+    def read(self, size: int) -> bytes:
+        """Exactly ``size`` bytes of the reply; a harness that stopped is an error naming the app and the exit."""
+        reply = self.process.stdout.read(size)
+        if len(reply) != size:
+            raise RobobenchError(f"the loop model of {self.app} stopped (exit {self.process.wait()})")
+        return reply
+
+
+def in_order(items: Sequence[T], play: Callable[[T], R], jobs: int, on_result: Callable[[R], None]) -> list[R]:
+    """``play`` on every item, ``jobs`` at a time (each a harness process), the results in the items' order;
+    on_result as each is taken."""
+    with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+        results = []
+        for result in pool.map(play, items):
+            on_result(result)
+            results.append(result)
+        return results
+
+
+class RtlRobot(HarnessProcess):
+    """A running follower loop model: hand it each camera's picture, frame after frame."""
+
+    def __init__(self, config: RtlConfig, dropped_line_bytes: int = DROPPED_LINE_BYTES) -> None:
+        super().__init__(config.app, build_model(config), harness_arguments(config, dropped_line_bytes))
+        self.config = config
+        self.cycles = 0
+
+    def __enter__(self) -> RtlRobot:
+        return self
 
     def frame(self, images: Sequence[np.ndarray]) -> StepReport:
         """Play one frame: ``images`` are the cameras' (height, width, 3) 8-bit RGB pictures, camera 0 first."""
@@ -293,14 +328,9 @@ class RtlRobot:
         return self._request(b"I" + struct.pack("<I", cycles))
 
     def _request(self, request: bytes) -> StepReport:
-        self.process.stdin.write(request)
-        self.process.stdin.flush()
-        read = self.process.stdout.read
-        header = read(12)
-        if len(header) != 12:
-            raise RobobenchError(f"the loop model of {self.config.app} stopped "
-                                 f"(exit {self.process.wait()})")
-        end, count = struct.unpack("<QI", header)
+        self.send(request)
+        read = self.read
+        end, count = struct.unpack("<QI", read(12))
         messages = []
         for _ in range(count):
             cycle, length = struct.unpack("<QI", read(12))
