@@ -43,14 +43,18 @@ class Bench:
 
     async def _collect(self) -> None:
         dut = self.dut
+        # Woken by result_valid's rising edge, not every sys_clk cycle (most of the bench's time otherwise),
+        # then cycle by cycle while it stays high, so back-to-back results are each recorded.
         while True:
-            await RisingEdge(dut.sys_clk)
+            await RisingEdge(dut.result_valid)
             await ReadOnly()
-            if dut.result_valid.value:
+            while dut.result_valid.value:
                 flat = int(dut.histogram.value)
                 self.results.append(vision.Detection(
                     int(dut.count.value), tuple((flat >> (k * BW)) & ((1 << BW) - 1) for k in range(8)),
                     int(dut.proximity.value), int(dut.centroid.value)))
+                await RisingEdge(dut.sys_clk)
+                await ReadOnly()
 
     async def set_color(self, color: int) -> None:
         await FallingEdge(self.dut.sys_clk)

@@ -36,16 +36,22 @@ async def stream(dut, pixels: np.ndarray, rng: np.random.Generator | None = None
     flat = pixels.reshape(-1).tolist()
     last = len(flat) - 1
     gaps = set(rng.integers(0, len(flat), size=len(flat) // 50).tolist()) if rng is not None else set()
+    # Only what changes is written, through handles looked up once: the per-pixel Python is the bench's cost.
+    valid, x, rgb, sof, eof_, falling = dut.pix_valid, dut.pix_x, dut.pix_rgb, dut.pix_sof, dut.pix_eof, \
+        FallingEdge(dut.clk)
+    valid.value = 1
     for index, value in enumerate(flat):
         if index in gaps:  # an idle cycle inside the frame
-            dut.pix_valid.value = 0
-            await FallingEdge(dut.clk)
-        dut.pix_valid.value = 1
-        dut.pix_x.value = index % width
-        dut.pix_rgb.value = value
-        dut.pix_sof.value = index == 0
-        dut.pix_eof.value = eof and index == last
-        await FallingEdge(dut.clk)
+            valid.value = 0
+            await falling
+            valid.value = 1
+        x.value = index % width
+        rgb.value = value
+        if index < 2:
+            sof.value = index == 0
+        if eof and index == last:
+            eof_.value = 1
+        await falling
     dut.pix_valid.value = 0
     dut.pix_sof.value = 0
     dut.pix_eof.value = 0
