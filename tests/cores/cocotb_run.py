@@ -11,6 +11,7 @@ from cocotb_tools.check_results import get_results
 from cocotb_tools.runner import get_runner
 
 from robobench.cores import REPOSITORY, hdl_include_dirs, hdl_sources
+from robobench.lock import holding
 
 SIM_BUILD = REPOSITORY / "build" / "sim"
 BENCH_HDL = Path(__file__).parent / "hdl"  # test-side Verilog wrappers
@@ -24,20 +25,24 @@ def run_cocotb(vlnv: str, toplevel: str, test_module: str, parameters: Mapping[s
     parameter) with bench_parameters.setting; ``extra_sources`` (a test-side top level) go after the core's."""
     tag = "_".join(f"{name}{value}" for name, value in sorted(parameters.items())) or "default"
     build_dir = SIM_BUILD / toplevel / tag
-    runner = get_runner("verilator")
-    runner.build(sources=[*hdl_sources(vlnv), *extra_sources], includes=hdl_include_dirs(vlnv),
-                 hdl_toplevel=toplevel, parameters=dict(parameters), build_dir=build_dir,
-                 build_args=["-Wno-fatal"], timescale=("1ns", "1ps"))
-    results_xml = build_dir / f"{test_module}.results.xml"
-    environment = {"PYTHONPATH": str(Path(__file__).parents[1]),
-                   **{PARAMETER_PREFIX + name: str(value) for name, value in parameters.items()},
-                   **{SETTING_PREFIX + name: str(value) for name, value in (settings or {}).items()}}
-    try:  # under pytest the runner exits on a failing test: say which module and where its results are
-        results = runner.test(test_module=test_module, hdl_toplevel=toplevel, build_dir=build_dir,
-                              test_dir=Path(__file__).parent, parameters=dict(parameters), extra_env=environment,
-                              testcase=testcase, results_xml=str(results_xml), plusargs=list(plusargs))
-    except SystemExit as exit_:
-        raise AssertionError(f"cocotb tests failed in {test_module} (exit {exit_.code}); see {results_xml}") from None
-    total, failed = get_results(results)
-    assert total > 0, f"no cocotb test ran from {test_module}"
-    assert failed == 0, f"{failed} cocotb test(s) failed in {test_module}; see {results}"
+    # xdist may run two tests of one build (same top level and parameters) at once: one builds and runs, the
+    # other waits, then finds the model up to date.
+    with holding(build_dir, "cocotb build"):
+        runner = get_runner("verilator")
+        runner.build(sources=[*hdl_sources(vlnv), *extra_sources], includes=hdl_include_dirs(vlnv),
+                     hdl_toplevel=toplevel, parameters=dict(parameters), build_dir=build_dir,
+                     build_args=["-Wno-fatal"], timescale=("1ns", "1ps"))
+        results_xml = build_dir / f"{test_module}.results.xml"
+        environment = {"PYTHONPATH": str(Path(__file__).parents[1]),
+                       **{PARAMETER_PREFIX + name: str(value) for name, value in parameters.items()},
+                       **{SETTING_PREFIX + name: str(value) for name, value in (settings or {}).items()}}
+        try:  # under pytest the runner exits on a failing test: say which module and where its results are
+            results = runner.test(test_module=test_module, hdl_toplevel=toplevel, build_dir=build_dir,
+                                  test_dir=Path(__file__).parent, parameters=dict(parameters), extra_env=environment,
+                                  testcase=testcase, results_xml=str(results_xml), plusargs=list(plusargs))
+        except SystemExit as exit_:
+            raise AssertionError(f"cocotb tests failed in {test_module} (exit {exit_.code}); "
+                                 f"see {results_xml}") from None
+        total, failed = get_results(results)
+        assert total > 0, f"no cocotb test ran from {test_module}"
+        assert failed == 0, f"{failed} cocotb test(s) failed in {test_module}; see {results}"
