@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
-"""End to end through unmodified fusesoc/edalize and the adapter: bitstreams and reports on the three open boards."""
+"""End to end through unmodified fusesoc/edalize and the adapter: bitstreams and reports on the three open boards,
+built under the test's own temporary directory (a README check parses the repository's build/ meanwhile)."""
 
 from __future__ import annotations
 
@@ -12,7 +13,6 @@ from robobench.build import load_spec, run_build
 from robobench.cores import REPOSITORY
 from robobench.toolchain import tool_environment
 
-BUILD_ROOT = Path("build") / "tests"
 DEMO = "fpga-robotics:demo:pwm_leds"
 
 
@@ -20,8 +20,8 @@ DEMO = "fpga-robotics:demo:pwm_leds"
     ("ulx3s", "LFE5U-85F-6BG381C", "TRELLIS_COMB", ".bit"),
     ("alhambra2", "iCE40HX4K-TQ144", "ICESTORM_LC", ".bin"),
 ])
-def test_demo_builds_on_each_open_board(target: str, part: str, logic: str, bitstream: str) -> None:
-    spec = load_spec(DEMO, target, build_root=BUILD_ROOT)
+def test_demo_builds_on_each_open_board(target: str, part: str, logic: str, bitstream: str, tmp_path: Path) -> None:
+    spec = load_spec(DEMO, target, build_root=tmp_path)
     assert spec.part == part
     outcome = run_build(spec, tool_environment())
     assert outcome.returncode == 0, outcome.log.read_text()[-3000:]
@@ -37,24 +37,24 @@ def test_demo_builds_on_each_open_board(target: str, part: str, logic: str, bits
     assert fmax.clock == "clk" and fmax.met
 
 
-def _synth_stat(backend: str) -> dict:
-    spec = load_spec("fpga-robotics:io:pwm", "synth_ice40", build_root=BUILD_ROOT / backend)
+def _synth_stat(backend: str, build_root: Path) -> dict:
+    spec = load_spec("fpga-robotics:io:pwm", "synth_ice40", build_root=build_root / backend)
     outcome = run_build(spec, {**tool_environment(), "ROBOBENCH_YOSYS": backend})
     assert outcome.returncode == 0, outcome.log.read_text()[-3000:]
     return json.loads((REPOSITORY / spec.work_root / "yosys_stat.json").read_text())["modules"]
 
 
-def test_both_yosys_backends_synthesize_the_same_netlist() -> None:
-    native, wasm = _synth_stat("pyosys"), _synth_stat("yowasp")
+def test_both_yosys_backends_synthesize_the_same_netlist(tmp_path: Path) -> None:
+    native, wasm = _synth_stat("pyosys", tmp_path), _synth_stat("yowasp", tmp_path)
     assert native == wasm
     (module,) = native.values()
     assert module["num_cells_by_type"]["SB_LUT4"] > 0
 
 
-def test_the_gowin_build_counts_in_the_families_units() -> None:
+def test_the_gowin_build_counts_in_the_families_units(tmp_path: Path) -> None:
     """The Tang Nano 20K's GW2AR-18 as its data sheet rates it: 20736 LUT4, 15552 FF, 46 BSRAM; six LEDs and the
     clock are its seven IOBs, and the clock nextpnr names by an inner net is the design's clk port."""
-    spec = load_spec(DEMO, "tangnano20k", build_root=BUILD_ROOT)
+    spec = load_spec(DEMO, "tangnano20k", build_root=tmp_path)
     assert spec.part == "GW2AR-LV18QN88C8/I7"
     outcome = run_build(spec, tool_environment())
     assert outcome.returncode == 0, outcome.log.read_text()[-3000:]
