@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import os
 from collections.abc import Mapping, Sequence
 from pathlib import Path
 
@@ -33,12 +34,14 @@ def run_cocotb(vlnv: str, toplevel: str, test_module: str, parameters: Mapping[s
                      hdl_toplevel=toplevel, parameters=dict(parameters), build_dir=build_dir,
                      build_args=["-Wno-fatal"], timescale=("1ns", "1ps"))
         results_xml = build_dir / f"{test_module}.results.xml"
-        environment = {"PYTHONPATH": str(Path(__file__).parents[1]),
+        # The bench runs in its build directory (the files it hands the simulation are its own) and imports from
+        # tests/ (models) and tests/cores (the bench modules).
+        environment = {"PYTHONPATH": os.pathsep.join([str(Path(__file__).parents[1]), str(Path(__file__).parent)]),
                        **{PARAMETER_PREFIX + name: str(value) for name, value in parameters.items()},
                        **{SETTING_PREFIX + name: str(value) for name, value in (settings or {}).items()}}
         try:  # under pytest the runner exits on a failing test: say which module and where its results are
             results = runner.test(test_module=test_module, hdl_toplevel=toplevel, build_dir=build_dir,
-                                  test_dir=Path(__file__).parent, parameters=dict(parameters), extra_env=environment,
+                                  test_dir=build_dir, parameters=dict(parameters), extra_env=environment,
                                   testcase=testcase, results_xml=str(results_xml), plusargs=list(plusargs))
         except SystemExit as exit_:
             raise AssertionError(f"cocotb tests failed in {test_module} (exit {exit_.code}); "

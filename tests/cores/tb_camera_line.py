@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
-"""cocotb bench for camera_line: an OV7670 model plays scenes; the frame buffer must hold the downscaled
-image exactly, and the detection results (in the system clock domain) must equal models.vision."""
+"""cocotb bench for camera_line (through tests/cores/hdl/camera_line_bench.v): an OV7670 model plays scenes; the
+frame buffer must hold the downscaled image exactly, and the detection results (in the system clock domain) must
+equal models.vision."""
 
 from __future__ import annotations
 
@@ -26,7 +27,7 @@ TIMING = ov7670.Timing() if SRC_W == 640 else ov7670.Timing.small()
 class Bench:
     def __init__(self, dut) -> None:
         self.dut = dut
-        self.camera = ov7670.Ov7670(dut.pclk, dut.vsync, dut.href, dut.d, FORMAT, TIMING)
+        self.camera = ov7670.Ov7670(dut.pclk, dut.play, dut.length, dut.busy, "camera.hex", FORMAT, TIMING)
         cocotb.start_soon(Clock(dut.sys_clk, 37, unit="ns").start())  # unrelated to pclk on purpose
         self.results: list[vision.Detection] = []
 

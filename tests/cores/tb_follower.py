@@ -34,9 +34,8 @@ class Robot:
     def __init__(self, dut) -> None:
         self.dut = dut
         cocotb.start_soon(Clock(dut.clk, 40, unit="ns").start())
-        self.cameras = [ov7670.Ov7670(getattr(dut, f"cam{k}_pclk"), getattr(dut, f"cam{k}_vsync"),
-                                      getattr(dut, f"cam{k}_href"), getattr(dut, f"cam{k}_d"), ov7670.RGB444,
-                                      ov7670.Timing.small(), period_ns=40 + 2 * k)
+        self.cameras = [ov7670.Ov7670(*(getattr(dut, f"cam{k}_{pin}") for pin in ("pclk", "play", "length", "busy")),
+                                      f"cam{k}.hex", ov7670.RGB444, ov7670.Timing.small(), period_ns=40 + 2 * k)
                         for k in range(FRONT + REAR)]
         for k in range(FRONT + REAR, 3):
             getattr(dut, f"cam{k}_pclk").value = 0

@@ -19,7 +19,8 @@ def test_follower_app(app: str) -> None:
     front, rear = APPS[app]
     parameters = {"FRONT": front, "REAR": rear, "SRC_WIDTH": 128, "SRC_HEIGHT": 96, "SCALE": 2, "SCK_HZ": 2_000_000}
     run_cocotb(f"fpga-robotics:apps:{app}", "follower_bench", "tb_follower", parameters,
-               extra_sources=[*hdl_sources("fpga-robotics:board:direct_clock"), BENCH_HDL / "follower_bench.v"])
+               extra_sources=[*hdl_sources("fpga-robotics:board:direct_clock"), BENCH_HDL / "ov7670_player.v",
+                              BENCH_HDL / "follower_bench.v"])
 
 
 def test_self_balancing_app() -> None:

@@ -6,12 +6,13 @@ costs a pixel per cycle instead of two bus bytes plus blanking."""
 
 import pytest
 from bench_parameters import SWEEP
-from cocotb_run import run_cocotb
+from cocotb_run import BENCH_HDL, run_cocotb
 
 
 def run(parameters: dict, scenes: int, testcase: str | None = None) -> None:
-    run_cocotb("fpga-robotics:vision:camera_line", "camera_line", "tb_camera_line", parameters,
-               settings={"SCENES": scenes, "SEED": sum(parameters.values())}, testcase=testcase)
+    run_cocotb("fpga-robotics:vision:camera_line", "camera_line_bench", "tb_camera_line", parameters,
+               settings={"SCENES": scenes, "SEED": sum(parameters.values())}, testcase=testcase,
+               extra_sources=[BENCH_HDL / "ov7670_player.v", BENCH_HDL / "camera_line_bench.v"])
 
 
 @pytest.mark.parametrize(("source", "scale", "fmt", "scenes"), [

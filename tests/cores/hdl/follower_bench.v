@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// follower_bench: the follower with each camera on its own ports (cam0_*, cam1_*, cam2_*; the ones beyond
-// FRONT + REAR are not connected), so a cocotb camera model can drive each. Test-side only.
+// follower_bench: the follower with each camera's pins played by its own ov7670_player (cam0, cam1, cam2, reading
+// cam0.hex, ...; each with its own PCLK and play/length/busy ports; the ones beyond FRONT + REAR are not
+// connected), so a cocotb camera model can drive each. Test-side only.
 `default_nettype none
 
 module follower_bench #(
@@ -11,17 +12,22 @@ module follower_bench #(
     parameter integer SCALE       = 2,
     parameter integer SCK_HZ      = 2_000_000,
     parameter integer HOLD_FRAMES = 0,
-    parameter integer SEARCH_US   = 0
+    parameter integer SEARCH_US   = 0,
+    parameter integer PLAYER_DEPTH = 2 * (SRC_WIDTH + 144) * (SRC_HEIGHT + 30),  // a frame, data-sheet blanking
+    localparam integer LW = $clog2(PLAYER_DEPTH + 1)
 ) (
     input  wire       clk,
     input  wire [1:0] btn,
     output wire [7:0] led,
-    input  wire       cam0_pclk, cam0_vsync, cam0_href,
-    input  wire [7:0] cam0_d,
-    input  wire       cam1_pclk, cam1_vsync, cam1_href,
-    input  wire [7:0] cam1_d,
-    input  wire       cam2_pclk, cam2_vsync, cam2_href,
-    input  wire [7:0] cam2_d,
+    input  wire          cam0_pclk, cam0_play,
+    input  wire [LW-1:0] cam0_length,
+    output wire          cam0_busy,
+    input  wire          cam1_pclk, cam1_play,
+    input  wire [LW-1:0] cam1_length,
+    output wire          cam1_busy,
+    input  wire          cam2_pclk, cam2_play,
+    input  wire [LW-1:0] cam2_length,
+    output wire          cam2_busy,
     output wire       spi_sck,
     output wire       spi_mosi,
     output wire       spi_cs_n,
@@ -30,10 +36,22 @@ module follower_bench #(
 );
 
     localparam integer NCAM = FRONT + REAR;
-    wire [2:0]  pclk  = {cam2_pclk, cam1_pclk, cam0_pclk};
-    wire [2:0]  vsync = {cam2_vsync, cam1_vsync, cam0_vsync};
-    wire [2:0]  href  = {cam2_href, cam1_href, cam0_href};
-    wire [23:0] d     = {cam2_d, cam1_d, cam0_d};
+    wire [2:0]  pclk = {cam2_pclk, cam1_pclk, cam0_pclk};
+    wire [2:0]  vsync, href;
+    wire [23:0] d;
+
+    ov7670_player #(.DEPTH(PLAYER_DEPTH), .FILE("cam0.hex")) cam0 (
+        .pclk(cam0_pclk), .play(cam0_play), .length(cam0_length), .busy(cam0_busy), .vsync(vsync[0]),
+        .href(href[0]), .d(d[7:0])
+    );
+    ov7670_player #(.DEPTH(PLAYER_DEPTH), .FILE("cam1.hex")) cam1 (
+        .pclk(cam1_pclk), .play(cam1_play), .length(cam1_length), .busy(cam1_busy), .vsync(vsync[1]),
+        .href(href[1]), .d(d[15:8])
+    );
+    ov7670_player #(.DEPTH(PLAYER_DEPTH), .FILE("cam2.hex")) cam2 (
+        .pclk(cam2_pclk), .play(cam2_play), .length(cam2_length), .busy(cam2_busy), .vsync(vsync[2]),
+        .href(href[2]), .d(d[23:16])
+    );
     wire        xclk, sioc, siod;
     wire [11:0] rgb;
 
