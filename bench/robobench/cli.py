@@ -271,6 +271,9 @@ def parser() -> argparse.ArgumentParser:
     sim.add_argument("--kind", default="still", help="still, line, random or behind (default still)")
     sim.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                      help="a Verilog parameter of follower, e.g. K_STEER=40 (repeatable)")
+    sim.add_argument("--time-limit", type=float, metavar="S",
+                     help="stop a scene not reached after S simulated seconds (default 15; self_balancing: a 10 s "
+                          "run)")
     sim.add_argument("--lighting", type=float, metavar="SCALE",
                      help="the scenes' lighting, a factor on every colour the cameras see (default: drawn per "
                           "scene, 0.85 to 1.1)")

@@ -142,9 +142,16 @@ def test_a_sweep_compares_the_points_on_the_same_scenes(tmp_path, capsys) -> Non
     """Steering the wrong way and the right way over the same seeded scenes: the CSV has both points, and the right
     way reaches more often."""
     assert main(["sim", "follower_2cam", "--scenes", "2", "--seed", str(11), "--sweep", "K_STEER=-25,25",
-                 "--out", str(tmp_path)]) == 0
+                 "--time-limit", "5", "--out", str(tmp_path)]) == 0
     table = pd.read_csv(tmp_path / "follower_2cam_still_sweep_K_STEER.csv")
     assert table["K_STEER"].tolist() == [-25, 25] and table["scenes"].tolist() == [2, 2]
     assert table.loc[1, "success_rate"] > table.loc[0, "success_rate"]
     assert (tmp_path / "follower_2cam_still_sweep_K_STEER.svg").is_file()
     assert "K_STEER=25: reached" in capsys.readouterr().out
+
+
+def test_a_time_limit_stops_a_scene_not_reached(tmp_path, capsys) -> None:
+    assert main(["sim", "follower_2cam", "--scenes", "1", "--kind", "behind", "--time-limit", "0.5", "--json",
+                 "--out", str(tmp_path)]) == 0
+    scene = json.loads(capsys.readouterr().out.splitlines()[0])["scene"]
+    assert not scene["reached"] and 0.5 <= scene["simulated_s"] < 0.5 + FRAME_SECONDS

@@ -14,9 +14,7 @@ REAR_BEARING_BOUND_DEG = 5.0  # the turret's mean absolute error on a ball rolli
 def play(app: str, kind: str, scenes: int, time_limit_s: float | None = None, stop_when_reached: bool = True,
          **parameters: int):
     config = app_config(app, parameters, profiled=not parameters)  # a variant runs briefly: one compile will do
-    chosen = list(loop.scenes_of(config, scenes, SEED, kind))
-    for scene in chosen:
-        scene.time_limit_s = time_limit_s or scene.time_limit_s
+    chosen = loop.scenes_of(config, scenes, SEED, kind, time_limit_s=time_limit_s)
     return loop.run_scenes(config, chosen, jobs=2, stop_when_reached=stop_when_reached)
 
 

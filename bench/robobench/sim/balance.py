@@ -134,10 +134,10 @@ def start_tilts(count: int, seed: int) -> list[float]:
 
 def run_balances(parameters: Mapping[str, int], tilts: list[float], seed: int, jobs: int = 2,
                  on_result: Callable[[BalanceResult], None] = lambda _: None,
-                 model: BalanceModel | None = None) -> list[BalanceResult]:
-    """One run per start tilt, ``jobs`` at a time, in order."""
+                 model: BalanceModel | None = None, seconds: float = RUN_SECONDS) -> list[BalanceResult]:
+    """One run of ``seconds`` per start tilt, ``jobs`` at a time, in order."""
     build(model_spec(parameters))  # once, before the runs start in parallel
-    return in_order(range(len(tilts)), lambda k: run_balance(parameters, k, tilts[k], seed=seed, model=model), jobs,
+    return in_order(range(len(tilts)), lambda k: run_balance(parameters, k, tilts[k], seconds, seed, model), jobs,
                     on_result)
 
 

@@ -85,7 +85,8 @@ def run_self_balancing(args: argparse.Namespace) -> int:
               f"simulated s, {result.wall_s:.1f} wall s", flush=True)
 
     start = time.perf_counter()
-    results = balance.run_balances(parameters, tilts, args.seed, args.jobs, report, model)
+    seconds = args.time_limit or balance.RUN_SECONDS
+    results = balance.run_balances(parameters, tilts, args.seed, args.jobs, report, model, seconds)
     wall = time.perf_counter() - start
     written = plots.tilts(results, args.out, "self_balancing_tilt")
     up = sum(r.stayed_up for r in results)
@@ -94,7 +95,7 @@ def run_self_balancing(args: argparse.Namespace) -> int:
                                       "wall_s": wall}, "plots": [str(p) for p in written]}))
     else:
         print(f"self_balancing: stayed up {up} of {len(results)} runs ({100 * up / len(results):.0f} %) for "
-              f"{balance.RUN_SECONDS:.0f} s; {sum(r.simulated_s for r in results):.1f} simulated s in {wall:.1f} s")
+              f"{seconds:g} s; {sum(r.simulated_s for r in results):.1f} simulated s in {wall:.1f} s")
         print(f"wrote {', '.join(str(p) for p in written)}")
     return 0
 
@@ -126,8 +127,8 @@ def run_sweep(args: argparse.Namespace) -> int:
         # a profile-guided build pays for its second compile in about ten scenes' frames
         config = app_config(args.app, {**base, **setting}, profiled=args.scenes >= 10)
         start = time.perf_counter()
-        scenes = loop.scenes_of(config, args.scenes, args.seed, args.kind, drive, args.lighting)
-        results = loop.run_scenes(config, list(scenes), args.jobs)
+        scenes = loop.scenes_of(config, args.scenes, args.seed, args.kind, drive, args.lighting, args.time_limit)
+        results = loop.run_scenes(config, scenes, args.jobs)
         summary = loop.summarize(results, time.perf_counter() - start)
         rows.append({**setting, "scenes": summary.scenes, "reached": summary.reached,
                      "success_rate": summary.success_rate, "median_time_to_reach_s": summary.median_time_to_reach_s})
@@ -157,8 +158,8 @@ def run(args: argparse.Namespace) -> int:
     if args.scenes < 1:
         raise RobobenchError("--scenes: at least 1")
     config = app_config(args.app, parse_parameters(args.param))
-    scenes = list(loop.scenes_of(config, args.scenes, args.seed, args.kind, world_model(DriveModel, args.world),
-                                 args.lighting))
+    scenes = loop.scenes_of(config, args.scenes, args.seed, args.kind, world_model(DriveModel, args.world),
+                            args.lighting, args.time_limit)
 
     def report(result: SceneResult) -> None:
         print(json.dumps({"scene": result.summary()}) if args.json else scene_line(result), flush=True)

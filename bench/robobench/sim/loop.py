@@ -17,7 +17,7 @@ from __future__ import annotations
 import math
 import statistics
 import time
-from collections.abc import Callable, Collection, Iterator, Sequence
+from collections.abc import Callable, Collection, Sequence
 from dataclasses import dataclass, field, fields
 from itertools import pairwise
 
@@ -56,15 +56,24 @@ class Scene:
     time_limit_s: float = TIME_LIMIT_S
 
 
+START_DISTANCES_M = (1.0, 1.6)  # where a scene's ball starts: this far away,
+START_BEARINGS = (-0.8, 0.8)  # at this fraction of the front view's half angle (behind: +-0.6 rad about the rear)
+
+
 def make_scene(config: RtlConfig, seed: int, index: int, kind: str = "still",
-               drive: DriveModel | None = None, lighting: float | None = None) -> Scene:
+               drive: DriveModel | None = None, lighting: float | None = None,
+               start: tuple[float, float] | None = None) -> Scene:
+    """Scene ``index`` of ``seed``; ``start`` (distance in m, bearing as a fraction of the half view) places the
+    ball instead of the draw, everything else drawn as ever."""
     if kind not in KINDS:
         raise ValueError(f"scene kind {kind!r}: one of {', '.join(KINDS)}")
     rng = np.random.default_rng([seed, index])
     front = config.parameters["FRONT"]
     half_view = camera.HFOV / 2 * front
-    distance = rng.uniform(1.0, 1.6)
-    angle = math.pi + rng.uniform(-0.6, 0.6) if kind == "behind" else rng.uniform(-0.8, 0.8) * half_view
+    distance = rng.uniform(*START_DISTANCES_M)
+    angle = math.pi + rng.uniform(-0.6, 0.6) if kind == "behind" else rng.uniform(*START_BEARINGS) * half_view
+    if start is not None:
+        distance, angle = start[0], start[1] * half_view
     ball = Ball(camera.FRONT.forward_m + distance * math.cos(angle), distance * math.sin(angle), BALL_RADIUS_M,
                 FRONT_RGB)
     across = rng.choice([-1.0, 1.0])
@@ -208,5 +217,15 @@ def summarize(results: Sequence[SceneResult], wall_s: float) -> Summary:
 
 
 def scenes_of(config: RtlConfig, count: int, seed: int, kind: str, drive: DriveModel | None = None,
-              lighting: float | None = None) -> Iterator[Scene]:
-    return (make_scene(config, seed, index, kind, drive, lighting) for index in range(count))
+              lighting: float | None = None, time_limit_s: float | None = None) -> list[Scene]:
+    scenes = [make_scene(config, seed, index, kind, drive, lighting) for index in range(count)]
+    for scene in scenes:
+        scene.time_limit_s = time_limit_s or scene.time_limit_s
+    return scenes
+
+
+def corner_scenes(config: RtlConfig, seed: int, kind: str = "still") -> list[Scene]:
+    """The corners of the drawn starts and the middle of each edge: nearest and farthest, dead ahead and at either
+    edge of the drawn bearings (six scenes): the extremes of the random starts, few enough for the suite."""
+    starts = [(d, b) for d in START_DISTANCES_M for b in (START_BEARINGS[0], 0.0, START_BEARINGS[1])]
+    return [make_scene(config, seed, index, kind, start=start) for index, start in enumerate(starts)]
