@@ -10,7 +10,7 @@ import cocotb
 import numpy as np
 from bench_parameters import param
 from cocotb.clock import Clock
-from cocotb.triggers import ClockCycles, Combine
+from cocotb.triggers import Combine, Timer
 from spi_monitor import decode_frames
 
 from models import ov7670
@@ -60,7 +60,7 @@ class Robot:
         for _ in range(frames):
             await Combine(*(cocotb.start_soon(camera.frame(image)) for camera, image in zip(self.cameras, pictures,
                                                                                                strict=True)))
-        await ClockCycles(self.dut.clk, 25 * 600)  # 600 us: a few messages at SCK_HZ
+        await Timer(600, unit="us")  # a few messages at SCK_HZ
 
 
 def front_view(ball: tuple[float, float, float] | None) -> list[np.ndarray]:

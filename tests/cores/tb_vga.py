@@ -11,7 +11,7 @@ import cocotb
 import numpy as np
 from bench_parameters import param, setting
 from cocotb.clock import Clock
-from cocotb.triggers import ClockCycles, FallingEdge
+from cocotb.triggers import ClockCycles, FallingEdge, Timer
 
 from models import display, frame_address
 from models.scenes import scene
@@ -21,6 +21,7 @@ NCAM, WIDTH, HEIGHT, ZOOM_SHIFT, BPC, PIXELS_PER_WORD = (
     param(n) for n in ("NCAM", "WIDTH", "HEIGHT", "ZOOM_SHIFT", "BPC", "PIXELS_PER_WORD"))
 DUMP = Path(setting("DUMP"))
 FRAME = display.H_TOTAL * display.V_TOTAL
+CLOCK_NS = 40  # the 25 MHz pixel clock
 
 
 def edges(signal: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
@@ -39,7 +40,7 @@ async def two_frames_timing_and_picture(dut) -> None:
     centroids = [0x01, 0x18, 0x80][:NCAM] if NCAM > 1 else [0x20]
     proximities = [7, 0, 3][:NCAM] if NCAM > 1 else [5]
 
-    cocotb.start_soon(Clock(dut.clk, 40, unit="ns").start())
+    cocotb.start_soon(Clock(dut.clk, CLOCK_NS, unit="ns").start())
     dut.rst.value, dut.record.value, dut.wr_en.value = 1, 0, 0
     pack = lambda values, bits: sum(v << (bits * k) for k, v in enumerate(values))  # noqa: E731
     dut.filtered.value = pack([int(f) for f in filtered], 1)
@@ -57,7 +58,7 @@ async def two_frames_timing_and_picture(dut) -> None:
     dut.wr_en.value = 0
     dut.rst.value = 0
     dut.record.value = 1
-    await ClockCycles(dut.clk, 2 * FRAME + 4000)
+    await Timer((2 * FRAME + 4000) * CLOCK_NS, unit="ns")  # ClockCycles would wake Python every cycle
     dut.record.value = 0
     await ClockCycles(dut.clk, 4)
 
