@@ -5,6 +5,7 @@ cut, only records that the whole report also gives (never a wrong number); never
 from __future__ import annotations
 
 import os
+from functools import cache
 
 import pytest
 from hypothesis import HealthCheck, given, settings
@@ -28,13 +29,19 @@ def parse_or_none(text: str, path: str):
         return None
 
 
+@cache
+def parsed_whole(text: str, path: str):
+    """The uncut report's records, once per file rather than once per example (a Vivado report takes 80 ms)."""
+    return parse_or_none(text, path) or []
+
+
 @pytest.mark.parametrize("relative", FILES)
 @EXAMPLES
 @given(fraction=st.floats(min_value=0.0, max_value=1.0, exclude_max=True), at_line_end=st.booleans())
 def test_a_cut_report_never_gives_a_wrong_number(relative: str, fraction: float, at_line_end: bool,
                                                  fixture_text) -> None:
     text, path = fixture_text(relative)
-    whole = parse_or_none(text, path) or []
+    whole = parsed_whole(text, path)
     end = int(len(text) * fraction)
     if at_line_end:  # a cut between two lines looks like a complete file: the hard case
         end = text.find("\n", end) + 1 or len(text)
