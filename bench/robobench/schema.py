@@ -45,6 +45,12 @@ _PROVENANCE = {"yosys_backend": TEXT, "seed": TEXT, "git_commit": TEXT, "git_dir
 RESULTS = Schema("a results table (robobench run, merge or import)", {**_KEY, **_RECORD, **_PROVENANCE},
                  ("design", "target", "toolchain", "tool", "tool_version", "resource", "native_name", "used",
                   "fmax_mhz", "run_date"))
+# What differs between two runs that measured the same thing: the store records a rerun by these alone.
+RUN = ("git_commit", "git_dirty", "run_date", "host")
+REUSES = Schema("a store's list of runs that measured again what it holds (robobench run)",
+                {"design": TEXT, "target": TEXT, "toolchain": TEXT, "same_as": TEXT, "git_commit": TEXT,
+                 "git_dirty": FLAG, "run_date": TEXT, "host": TEXT},
+                ("design", "target", "toolchain", "same_as", "run_date"))
 BUILDS = Schema("a build list (robobench run)",
                 {"design": TEXT, "target": TEXT, "toolchain": TEXT, "flow": TEXT, "part": TEXT, "status": TEXT,
                  "reason": TEXT, "seconds": NUMBER, "log": TEXT, "run_date": TEXT, "git_commit": TEXT,

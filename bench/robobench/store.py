@@ -1,8 +1,14 @@
 # SPDX-License-Identifier: MIT
-"""The results store: one tidy CSV table (``reports/store.csv``), every run and import appended.
+"""The results store: one tidy CSV table (``reports/store.csv``) of every run and import, and beside it
+(``store_reuses.csv``) the runs that measured again what the store already holds.
+
+The store grows with change, not with runs: a build whose rows are what the store's latest rows of that build
+already say (a reused build, an import read again) is recorded as one line naming the run whose rows it repeats
+(``same_as``) with its own commit, date and host, not as a copy of those rows. :func:`load` gives the whole store
+with every such run written out, so a reader sees one row per run and resource as ever.
 
 CSV, because the store is committed with the project: a run's change reads as a diff, and pandas,
-spreadsheets and shell tools read it without a driver. Each append rewrites the file through a temporary
+spreadsheets and shell tools read it without a driver. Each append rewrites its file through a temporary
 file and a rename, so a run killed at any point leaves the previous, complete store.
 """
 
@@ -13,25 +19,77 @@ from pathlib import Path
 import pandas as pd
 
 from robobench.fileio import write_atomically
-from robobench.schema import RESULTS, empty, read_table, to_csv, typed
+from robobench.results import BUILD_KEY
+from robobench.schema import RESULTS, REUSES, RUN, cell_text, empty, read_table, to_csv, typed
 
 STORE_NAME = "store.csv"
+MEASURED = [name for name in RESULTS.names if name not in RUN]  # what two runs of one measurement share
+
+
+def reuses_path(store: Path) -> Path:
+    return store.with_name(f"{store.stem}_reuses.csv")
+
+
+def _stored(store: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
+    rows = read_table(store, RESULTS) if store.is_file() else empty(RESULTS)
+    reuses = read_table(reuses_path(store), REUSES) if reuses_path(store).is_file() else empty(REUSES)
+    return rows, reuses
+
+
+def _keys(table: pd.DataFrame, columns: list[str]) -> pd.Series:
+    if table.empty:
+        return pd.Series([], index=table.index, dtype=object)
+    return table.reindex(columns=columns).fillna("").astype(str).agg("|".join, axis=1)
+
+
+def _written_out(rows: pd.DataFrame, reuses: pd.DataFrame) -> pd.DataFrame:
+    """``rows`` and, for every reuse, the rows it repeats with the reuse's own run columns."""
+    if reuses.empty:
+        return rows
+    by_run = {key: group for key, group in rows.groupby(_keys(rows, [*BUILD_KEY, "run_date"]), sort=False)}
+    copies = [by_run[key].assign(**{name: reuse[name] for name in RUN})
+              for key, (_, reuse) in zip(_keys(reuses, [*BUILD_KEY, "same_as"]), reuses.iterrows(), strict=True)
+              if key in by_run]
+    return typed(pd.concat([rows, *copies], ignore_index=True, sort=False), RESULTS)
 
 
 def load(store: Path) -> pd.DataFrame:
-    """The store's rows, typed as results (an absent store is empty; one that is not a store is an error)."""
-    if not store.is_file():
-        return empty(RESULTS)
-    return read_table(store, RESULTS)
+    """The store's rows, every rerun written out, typed as results (an absent store is empty; one that is not a
+    store is an error)."""
+    return _written_out(*_stored(store))
+
+
+def _measurement(rows: pd.DataFrame) -> list[tuple[str, ...]]:
+    """A build's rows as what they measured, in a fixed order, whatever run they came from."""
+    cells = rows.reindex(columns=MEASURED).map(cell_text)
+    return sorted(map(tuple, cells.to_numpy().tolist()))
 
 
 def append(rows: pd.DataFrame, store: Path) -> pd.DataFrame:
-    """Add ``rows`` to the store (columns are the union of both) and return the whole store."""
-    existing = load(store)
-    combined = rows if existing.empty else pd.concat([existing, rows], ignore_index=True, sort=False)
-    combined = typed(combined, RESULTS)
-    write_atomically(store, to_csv(combined))
-    return combined
+    """Add ``rows`` to the store and return the whole store (as :func:`load` gives it). Each build of ``rows``
+    whose measurement equals the store's latest of that build is recorded as a reuse of it."""
+    stored, reuses = _stored(store)
+    latest = latest_runs(_written_out(stored, reuses))
+    latest_by_build = {key: group for key, group in latest.groupby(_keys(latest, BUILD_KEY), sort=False)}
+    origin = dict(zip(_keys(reuses, [*BUILD_KEY, "run_date"]), reuses["same_as"], strict=True))
+    fresh, repeated = [], []
+    for key, group in rows.groupby(_keys(rows, [*BUILD_KEY, "run_date"]), sort=False):
+        build = key.rsplit("|", 1)[0]
+        previous = latest_by_build.get(build)
+        if previous is not None and _measurement(previous) == _measurement(group):
+            first, before = group.iloc[0], previous.iloc[0]
+            same_as = origin.get(f"{build}|{cell_text(before['run_date'])}", before["run_date"])
+            repeated.append({**{name: first[name] for name in (*BUILD_KEY, *RUN)}, "same_as": same_as})
+        else:
+            fresh.append(group)
+    if fresh:
+        stored = typed(pd.concat([stored, *fresh], ignore_index=True, sort=False), RESULTS)
+        write_atomically(store, to_csv(stored))
+    if repeated:
+        reuses = typed(pd.concat([reuses, pd.DataFrame(repeated, columns=REUSES.names)], ignore_index=True),
+                       REUSES)
+        write_atomically(reuses_path(store), to_csv(reuses.reindex(columns=REUSES.names)))
+    return _written_out(stored, reuses)
 
 
 def latest_runs(table: pd.DataFrame) -> pd.DataFrame:

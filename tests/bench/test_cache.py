@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 """The build cache and the store under interruption: a key changes exactly when a build input does, a no-op rerun
-reuses every build, and a run killed mid-way leaves a readable store that the rerun completes."""
+reuses every build (and records so in a line a build, not in copied rows), and a run killed mid-way leaves a
+readable store that the rerun completes."""
 
 from __future__ import annotations
 
@@ -16,6 +17,7 @@ from robobench.build import load_spec
 from robobench.cache import build_key
 from robobench.cores import REPOSITORY
 from robobench.schema import RESULTS, read_table, to_csv
+from robobench.store import load, reuses_path
 from robobench.toolchain import tool_environment
 
 CORES = ["pwm", "uart_rx", "pulse_data_sync"]
@@ -70,3 +72,6 @@ def test_killed_run_leaves_a_readable_store_and_the_rerun_completes(tmp_path: Pa
     third = run(tmp_path)
     said, _ = third.communicate(timeout=120)
     assert said.count("unchanged, reused") == 2 * len(CORES), "a no-op rerun reuses everything"
+    assert pd.read_csv(store).equals(rows), "and copies no row into the store: it records each build's reuse"
+    assert len(pd.read_csv(reuses_path(store))) == 2 * len(CORES)
+    assert load(store)["run_date"].nunique() == 3, "the earlier rows, the run that built, the run that reused"

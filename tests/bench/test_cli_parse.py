@@ -15,6 +15,7 @@ from cli_runner import robobench
 from conftest import FIXTURES
 from robobench.cores import REPOSITORY
 from robobench.schema import RESULTS, blank, read_table
+from robobench.store import load
 
 CONTRACT_KEYS = {"file", "tool", "tool_version", "device", "family", "resource", "native_name", "unit", "used",
                  "available", "percent", "clock", "fmax_mhz", "constraint_mhz", "met"}
@@ -63,9 +64,10 @@ def test_import_adds_named_records_to_the_store(tmp_path: Path, fixture_text) ->
         said = robobench("import", report, "--design", "follower_1cam", "--toolchain", "vivado",
                          "--target", "nexys4ddr", "--store", str(store))
         assert said.returncode == 0, said.stderr
-    table = pd.read_csv(store)
+    table = load(store)
     luts = table[table["native_name"] == "Slice LUTs"]
-    assert list(luts["used"]) == [87, 87]
+    assert list(luts["used"]) == [87, 87], "both imports"
+    assert len(pd.read_csv(store)) == len(table) // 2, "the same report read again is a reuse, not a copy"
     assert set(luts["design"]) == {"follower_1cam"} and set(luts["toolchain"]) == {"vivado"}
     assert set(luts["target"]) == {"nexys4ddr"} and set(luts["device"]) == {"xc7a100tcsg324-1"}
     assert luts["git_commit"].notna().all()

@@ -15,6 +15,7 @@ from pathlib import Path
 from robobench.cores import REPOSITORY
 from robobench.lock import LOCK_NAME
 from robobench.schema import RESULTS, read_table
+from robobench.store import load
 
 
 def start(reports: Path) -> subprocess.Popen:
@@ -41,7 +42,7 @@ def test_a_second_run_waits_and_the_store_keeps_both(tmp_path: Path) -> None:
         out, err = run.communicate(timeout=600)
         assert run.returncode == 0, out + err
     results = read_table(reports / "results.csv", RESULTS)
-    store = read_table(reports / "store.csv", RESULTS)  # the store holds results rows
+    store = load(reports / "store.csv")  # the store holds results rows (two rebuilds: two measurements)
     assert len(results) > 0 and len(store) == 2 * len(results)  # both runs' rows, one results table
 
 
