@@ -197,10 +197,10 @@ def render(table: pd.DataFrame, fmt: str, builds: pd.DataFrame | None = None) ->
         return count_text(row["used"], row["percent"], fmt)
 
     blocks = []
+    first = {key: group.iloc[0] for key, group in table.groupby(["family", "resource", "app"], sort=False)}
     for family in FAMILIES:
-        rows = table[table["family"] == family.name]
-        body = [(escape(f"{resource} ({rows[rows['resource'] == resource]['unit'].iloc[0]})", fmt), "",
-                 [cell(rows[(rows["resource"] == resource) & (rows["app"] == app)].iloc[0]) for app in APPS])
+        body = [(escape(f"{resource} ({first[(family.name, resource, APPS[0])]['unit']})", fmt), "",
+                 [cell(first[(family.name, resource, app)]) for app in APPS])
                 for resource in ROWS]
         blocks.append((escape(family.name, fmt), escape(family.board, fmt), body))
     columns = [(app, HEADINGS.get(app, "Self-balancing"), "") for app in APPS]

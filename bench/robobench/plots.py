@@ -5,7 +5,10 @@ clock against twice its constraint; and every tracked metric's trend over the ru
 
 from __future__ import annotations
 
+import hashlib
 import io
+import json
+from collections.abc import Callable
 from pathlib import Path
 
 import matplotlib
@@ -15,21 +18,25 @@ import matplotlib.pyplot as plt
 import pandas as pd
 
 from robobench import family_table, paper
+from robobench.cores import REPOSITORY
 from robobench.errors import RobobenchError
 from robobench.fileio import write_atomically
 from robobench.paper import APPS
+from robobench.schema import to_csv
 from robobench.tables import CONFIGURATIONS, TABLES, long_table
 
 # SVG ids (clip paths, glyphs) are random unless salted: a fixed salt makes the same data the same file.
 matplotlib.rcParams["svg.hashsalt"] = "fpga-robotics"
 
+FORMATS = ("png", "svg")
+DRAWN = REPOSITORY / "build" / "plots_drawn"  # a key per figure drawn: see _unless_drawn
 TREND_METRICS = (("TRELLIS_COMB", "ECP5 TRELLIS_COMB (LUT4 sites), nextpnr"), ("DP16KD", "ECP5 DP16KD blocks, nextpnr"),
                  ("ICESTORM_LC", "iCE40 ICESTORM_LC (logic cells), nextpnr"))
 
 
 def save_figure(figure: plt.Figure, directory: Path, name: str) -> list[Path]:
     paths = []
-    for fmt in ("png", "svg"):
+    for fmt in FORMATS:
         buffer = io.BytesIO()
         figure.savefig(buffer, format=fmt, dpi=110, bbox_inches="tight", metadata={"Date": None} if fmt == "svg"
                        else {"Software": None})
@@ -184,7 +191,40 @@ def trends(store: pd.DataFrame, directory: Path) -> list[Path]:
     return save_figure(figure, directory, "trends")
 
 
+def _drawing_key(directory: Path, name: str, data: pd.DataFrame, options: str) -> str:
+    """What a figure's files follow from: its data, its options, where it goes, the project's code and published
+    data, and matplotlib."""
+    digest = hashlib.sha256()
+    package = Path(__file__).parent
+    for source in [*sorted(package.rglob("*.py")), *sorted(paper.PUBLISHED.parent.glob("*"))]:
+        digest.update(str(source.relative_to(REPOSITORY)).encode() + b"\0" + source.read_bytes())
+    digest.update("\0".join([to_csv(data), options, str(directory.resolve()), name, matplotlib.__version__]).encode())
+    return digest.hexdigest()
+
+
+def _unless_drawn(directory: Path, name: str, data: pd.DataFrame, options: str,
+                  draw: Callable[[], list[Path]]) -> list[Path]:
+    """``draw()``, unless ``name``'s files are those drawn last time from the same key: a figure is the same bytes
+    from the same data (salted SVG ids, no dates), so a no-op run skips drawing, most of its time. The keys live
+    under build/, with each file's hash, so a file edited or removed since is drawn again."""
+    def hashes(paths: list[Path]) -> dict[str, str]:
+        return {str(p): hashlib.sha256(p.read_bytes()).hexdigest() for p in paths}
+
+    stamp = DRAWN / _drawing_key(directory, name, data, options)
+    paths = [directory / f"{name}.{fmt}" for fmt in FORMATS]
+    if stamp.is_file() and all(p.is_file() for p in paths) and json.loads(stamp.read_text()) == hashes(paths):
+        return paths
+    written = draw()
+    write_atomically(stamp, json.dumps(hashes(written)))
+    return written
+
+
 def write_plots(results: pd.DataFrame, store: pd.DataFrame, directory: Path,
                 compare: tuple[str, ...] = DEFAULT_COMPARE) -> list[Path]:
-    return [*fig9(results, directory, compare), *families(results, directory), *fmax(results, directory),
-            *trends(store, directory)]
+    # These three draw no run's date, commit or host: a rerun that measured the same draws nothing new.
+    drawn = results.drop(columns=["run_date", "git_commit", "host"], errors="ignore")
+    return [*_unless_drawn(directory, "fig9_resources", drawn, " ".join(compare),
+                           lambda: fig9(results, directory, compare)),
+            *_unless_drawn(directory, "families", drawn, "", lambda: families(results, directory)),
+            *_unless_drawn(directory, "fmax", drawn, "", lambda: fmax(results, directory)),
+            *_unless_drawn(directory, "trends", store, "", lambda: trends(store, directory))]

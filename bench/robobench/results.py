@@ -56,18 +56,24 @@ def provenance(yosys_backend: str | None = None) -> dict[str, object]:
             "run_date": datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds"), "host": platform.node()}
 
 
+def _rows(records: Iterable[Record], design: str, target: str | None, toolchain: str,
+          shared: dict[str, object]) -> list[dict[str, object]]:
+    return [{"design": design, "target": target, **record.as_dict(), "toolchain": toolchain, **shared}
+            for record in records]
+
+
 def records_table(records: Iterable[Record], design: str, target: str | None, toolchain: str,
          shared: dict[str, object]) -> pd.DataFrame:
     """One row per record, keyed by design x target x device x toolchain, with the run's provenance."""
-    rows = [{"design": design, "target": target, **record.as_dict(), "toolchain": toolchain, **shared}
-            for record in records]
-    return typed(pd.DataFrame(rows, columns=COLUMNS), RESULTS)
+    return typed(pd.DataFrame(_rows(records, design, target, toolchain, shared), columns=COLUMNS), RESULTS)
 
 
 def results_table(outcomes: Iterable[BuildOutcome], shared: dict[str, object]) -> pd.DataFrame:
-    tables = [records_table(outcome.records, outcome.spec.design, outcome.spec.target, toolchain_of(outcome.spec.flow),
-                   {**shared, "seed": outcome.spec.seed}) for outcome in outcomes]
-    return pd.concat(tables, ignore_index=True) if tables else empty(RESULTS)
+    """Every outcome's records table, as one table (typed once: a table per build costs a no-op run seconds)."""
+    rows = [row for outcome in outcomes
+            for row in _rows(outcome.records, outcome.spec.design, outcome.spec.target,
+                             toolchain_of(outcome.spec.flow), {**shared, "seed": outcome.spec.seed})]
+    return typed(pd.DataFrame(rows, columns=COLUMNS), RESULTS) if rows else empty(RESULTS)
 
 
 @dataclass(frozen=True)

@@ -39,18 +39,18 @@ def _stored(store: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
 def _keys(table: pd.DataFrame, columns: list[str]) -> pd.Series:
     if table.empty:
         return pd.Series([], index=table.index, dtype=object)
-    return table.reindex(columns=columns).fillna("").astype(str).agg("|".join, axis=1)
+    cells = table.reindex(columns=columns).fillna("").astype(str)
+    return cells[columns[0]].str.cat([cells[c] for c in columns[1:]], sep="|")
 
 
 def _written_out(rows: pd.DataFrame, reuses: pd.DataFrame) -> pd.DataFrame:
-    """``rows`` and, for every reuse, the rows it repeats with the reuse's own run columns."""
+    """``rows`` and, for every reuse in order, the rows it repeats with the reuse's own run columns."""
     if reuses.empty:
         return rows
-    by_run = {key: group for key, group in rows.groupby(_keys(rows, [*BUILD_KEY, "run_date"]), sort=False)}
-    copies = [by_run[key].assign(**{name: reuse[name] for name in RUN})
-              for key, (_, reuse) in zip(_keys(reuses, [*BUILD_KEY, "same_as"]), reuses.iterrows(), strict=True)
-              if key in by_run]
-    return typed(pd.concat([rows, *copies], ignore_index=True, sort=False), RESULTS)
+    repeats = reuses.assign(key=_keys(reuses, [*BUILD_KEY, "same_as"]))[["key", *RUN]]
+    repeated = rows.drop(columns=list(RUN)).assign(key=_keys(rows, [*BUILD_KEY, "run_date"]))
+    copies = repeats.merge(repeated, on="key", how="inner")[rows.columns]
+    return typed(pd.concat([rows, copies], ignore_index=True, sort=False), RESULTS)
 
 
 def load(store: Path) -> pd.DataFrame:

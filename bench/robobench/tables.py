@@ -348,6 +348,9 @@ def _cells(table: pd.DataFrame, spec: TableSpec, fmt: str, checks: list[str], pa
     times = "$\\times$" if fmt == "tex" else " \u00d7 "
     columns = [(app, HEADINGS.get(app, app), str(group["resolution"].iloc[0]).replace("x", times))
                for app, group in table.groupby("app", sort=False)]
+    # One lookup per cell instead of a filter of the whole table for each line of each cell.
+    by_cell = {key: group.set_index("source")
+               for key, group in table.groupby(["board", "app", "resource"], sort=False)}
     blocks = []
     for board in spec.boards:
         body = []
@@ -358,8 +361,7 @@ def _cells(table: pd.DataFrame, spec: TableSpec, fmt: str, checks: list[str], pa
             for number, (kind, source) in enumerate(lines):
                 cells = []
                 for app, _, _ in columns:
-                    rows = table[(table["board"] == board.name) & (table["app"] == app)
-                                 & (table["resource"] == resource.name)].set_index("source")
+                    rows = by_cell[(board.name, app, resource.name)]
                     if kind == "published":
                         cells.append(_published_cell(rows.iloc[0], spec, fmt))
                     else:

@@ -11,26 +11,17 @@ before timing starts. Prints the figures and writes reports/sim/fps.md with the 
 from __future__ import annotations
 
 import argparse
-import os
-import platform
 import time
-from pathlib import Path
 
 from robobench.cores import REPOSITORY
 from robobench.fileio import write_atomically
+from robobench.machine import describe
 from robobench.sim import loop
 from robobench.sim.rtl import APPS, DROPPED_LINE_BYTES, TIMING, app_config, build_model
 from robobench.toolchain.environment import verilator_version
 
 OUT = REPOSITORY / "reports" / "sim" / "fps.md"
 REAL_TIME_FPS = 30
-
-
-def cpu_model() -> str:
-    for line in Path("/proc/cpuinfo").read_text().splitlines() if Path("/proc/cpuinfo").is_file() else []:
-        if line.startswith("model name"):
-            return line.split(":", 1)[1].strip()
-    return platform.processor() or "unknown CPU"
 
 
 def measure(app: str, scenes: int, seed: int, jobs: int) -> tuple[int, float]:
@@ -59,8 +50,8 @@ def main() -> None:
     lines = [
         "# Closed loop: camera frames through the RTL per wall-clock second",
         "",
-        f"Measured by `python -m robobench.sim.measure_fps` on {platform.node()} ({cpu_model()}, "
-        f"{os.cpu_count()} cores), {time.strftime('%Y-%m-%d')}, Verilator {verilator_version()}, "
+        f"Measured by `python -m robobench.sim.measure_fps` on {describe()}, {time.strftime('%Y-%m-%d')}, "
+        f"Verilator {verilator_version()}, "
         f"{args.scenes} still-ball scenes (seed {args.seed}) per app. A frame is a whole 640x480 sensor frame for "
         f"every camera of the app with the loop's compressed timing (blanking {t.h_blank} pixel times, "
         f"{t.vsync_lines}/{t.back_porch_lines}/{t.front_porch_lines} lines; dropped lines {DROPPED_LINE_BYTES} "
