@@ -29,6 +29,7 @@ from robobench.results import (
 )
 from robobench.schema import RESULTS, empty, typed
 from robobench.store import append
+from robobench.store import check as check_store
 from robobench.store import load as load_store
 from robobench.tables import Mapping
 from robobench.toolchain import check_toolchain, tool_environment
@@ -69,7 +70,7 @@ def run(entries: list[MatrixEntry], reports: Path, store: Path, jobs: int, use_c
 def _check_tables(reports: Path, store: Path) -> None:
     """A broken results table or store stops a run or merge at once, before it waits for another run."""
     existing_results(reports)
-    load_store(store)
+    check_store(store)
 
 
 def _run(entries: list[MatrixEntry], reports: Path, store: Path, jobs: int, use_cache: bool, as_json: bool,

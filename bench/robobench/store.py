@@ -50,7 +50,7 @@ def _written_out(rows: pd.DataFrame, reuses: pd.DataFrame) -> pd.DataFrame:
     repeats = reuses.assign(key=_keys(reuses, [*BUILD_KEY, "same_as"]))[["key", *RUN]]
     repeated = rows.drop(columns=list(RUN)).assign(key=_keys(rows, [*BUILD_KEY, "run_date"]))
     copies = repeats.merge(repeated, on="key", how="inner")[rows.columns]
-    return typed(pd.concat([rows, copies], ignore_index=True, sort=False), RESULTS)
+    return pd.concat([rows, copies], ignore_index=True, sort=False)
 
 
 def load(store: Path) -> pd.DataFrame:
@@ -65,21 +65,37 @@ def _measurement(rows: pd.DataFrame) -> list[tuple[str, ...]]:
     return sorted(map(tuple, cells.to_numpy().tolist()))
 
 
+def _latest_measured(rows: pd.DataFrame, reuses: pd.DataFrame) -> dict[str, tuple[str, pd.DataFrame]]:
+    """Per build: the run that measured its latest rows (by run_date, a rerun's being its ``same_as``) and those
+    rows; found without writing the reruns out, which grow with every run."""
+    newest: dict[str, tuple[str, str]] = {}  # build -> (its latest run's date, the run that measured it)
+    dates = rows["run_date"].fillna("")
+    measured = zip(_keys(rows, BUILD_KEY), dates, dates, strict=True)
+    rerun = zip(_keys(reuses, BUILD_KEY), reuses["run_date"].fillna(""), reuses["same_as"].fillna(""), strict=True)
+    for build, date, origin in [*measured, *rerun]:
+        if build not in newest or str(date) >= newest[build][0]:
+            newest[build] = (str(date), str(origin))
+    by_run = dict(iter(rows.groupby(_keys(rows, [*BUILD_KEY, "run_date"]), sort=False)))
+    return {build: (origin, by_run[f"{build}|{origin}"]) for build, (_, origin) in newest.items()
+            if f"{build}|{origin}" in by_run}
+
+
+def check(store: Path) -> None:
+    """Read the store and its reuse list, raising what :func:`load` would for a file that is not one."""
+    _stored(store)
+
+
 def append(rows: pd.DataFrame, store: Path) -> pd.DataFrame:
     """Add ``rows`` to the store and return the whole store (as :func:`load` gives it). Each build of ``rows``
     whose measurement equals the store's latest of that build is recorded as a reuse of it."""
     stored, reuses = _stored(store)
-    latest = latest_runs(_written_out(stored, reuses))
-    latest_by_build = {key: group for key, group in latest.groupby(_keys(latest, BUILD_KEY), sort=False)}
-    origin = dict(zip(_keys(reuses, [*BUILD_KEY, "run_date"]), reuses["same_as"], strict=True))
+    latest = _latest_measured(stored, reuses)
     fresh, repeated = [], []
     for key, group in rows.groupby(_keys(rows, [*BUILD_KEY, "run_date"]), sort=False):
-        build = key.rsplit("|", 1)[0]
-        previous = latest_by_build.get(build)
+        origin, previous = latest.get(key.rsplit("|", 1)[0], (None, None))
         if previous is not None and _measurement(previous) == _measurement(group):
-            first, before = group.iloc[0], previous.iloc[0]
-            same_as = origin.get(f"{build}|{cell_text(before['run_date'])}", before["run_date"])
-            repeated.append({**{name: first[name] for name in (*BUILD_KEY, *RUN)}, "same_as": same_as})
+            first = group.iloc[0]
+            repeated.append({**{name: first[name] for name in (*BUILD_KEY, *RUN)}, "same_as": origin})
         else:
             fresh.append(group)
     if fresh:

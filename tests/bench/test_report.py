@@ -15,7 +15,9 @@ import pytest
 
 from robobench.cli import main
 from robobench.cores import REPOSITORY
+from robobench.plots import _unless_drawn
 from robobench.report import CHROMIUM
+from robobench.schema import RESULTS, read_table
 
 
 @pytest.fixture(scope="module")
@@ -110,3 +112,27 @@ def test_the_same_results_render_to_the_same_bytes(tmp_path: Path) -> None:
                         if p.is_file() and "baseline" not in p.parts})
     assert renders[0].keys() == renders[1].keys() and len(renders[0]) > 20
     assert [name for name in renders[0] if renders[0][name] != renders[1][name]] == []
+
+
+def test_a_figure_is_drawn_again_exactly_when_its_data_or_its_files_change(tmp_path: Path) -> None:
+    """A no-op run skips drawing; new data, a figure's file edited or removed, each draws it again."""
+    drawn = []
+
+    def draw(data: pd.DataFrame) -> list[Path]:
+        drawn.append(len(data))
+        paths = [tmp_path / "figure.png", tmp_path / "figure.svg"]
+        for path in paths:
+            path.write_text(f"{len(data)} rows")
+        return paths
+
+    results = read_table(REPOSITORY / "reports" / "results.csv", RESULTS)
+    fewer = results.head(10)
+    for data in (results, results, fewer, fewer):
+        _unless_drawn(tmp_path, "figure", data, "", lambda data=data: draw(data))
+    assert drawn == [len(results), len(fewer)]
+    (tmp_path / "figure.svg").write_text("edited")
+    _unless_drawn(tmp_path, "figure", fewer, "", lambda: draw(fewer))
+    (tmp_path / "figure.png").unlink()
+    _unless_drawn(tmp_path, "figure", fewer, "", lambda: draw(fewer))
+    _unless_drawn(tmp_path, "figure", fewer, "other options", lambda: draw(fewer))
+    assert drawn == [len(results), len(fewer), len(fewer), len(fewer), len(fewer)]
