@@ -113,8 +113,12 @@ def merged_build_list(tables: Iterable[tuple[Path, pd.DataFrame]]) -> pd.DataFra
     return typed(pd.DataFrame(rows, columns=BUILDS.names), BUILDS)
 
 
-def _keys(table: pd.DataFrame) -> pd.Series:
-    return table[BUILD_KEY].fillna("").astype(str).agg("|".join, axis=1)
+def key_strings(table: pd.DataFrame, columns: list[str] = BUILD_KEY) -> pd.Series:
+    """Each row's ``columns`` as one string (``design|target|toolchain`` by default), blank for missing."""
+    if table.empty:
+        return pd.Series([], index=table.index, dtype=object)
+    cells = table.reindex(columns=columns).fillna("").astype(str)
+    return cells[columns[0]].str.cat([cells[c] for c in columns[1:]], sep="|")
 
 
 def update(existing: pd.DataFrame, rows: pd.DataFrame, replaced: pd.DataFrame) -> pd.DataFrame:
@@ -122,7 +126,7 @@ def update(existing: pd.DataFrame, rows: pd.DataFrame, replaced: pd.DataFrame) -
     ``rows``: a failed build's old rows go too, so no number outlives the build that made it."""
     if existing.empty:
         return typed(rows, RESULTS)
-    kept = existing[~_keys(existing).isin(set(_keys(replaced)))]
+    kept = existing[~key_strings(existing).isin(set(key_strings(replaced)))]
     return typed(pd.concat([kept, rows], ignore_index=True) if not rows.empty else kept.reset_index(drop=True),
                  RESULTS)
 

@@ -19,7 +19,7 @@ from pathlib import Path
 import pandas as pd
 
 from robobench.fileio import write_atomically
-from robobench.results import BUILD_KEY
+from robobench.results import BUILD_KEY, key_strings
 from robobench.schema import RESULTS, REUSES, RUN, cell_text, empty, read_table, to_csv, typed
 
 STORE_NAME = "store.csv"
@@ -36,19 +36,12 @@ def _stored(store: Path) -> tuple[pd.DataFrame, pd.DataFrame]:
     return rows, reuses
 
 
-def _keys(table: pd.DataFrame, columns: list[str]) -> pd.Series:
-    if table.empty:
-        return pd.Series([], index=table.index, dtype=object)
-    cells = table.reindex(columns=columns).fillna("").astype(str)
-    return cells[columns[0]].str.cat([cells[c] for c in columns[1:]], sep="|")
-
-
 def _written_out(rows: pd.DataFrame, reuses: pd.DataFrame) -> pd.DataFrame:
     """``rows`` and, for every reuse in order, the rows it repeats with the reuse's own run columns."""
     if reuses.empty:
         return rows
-    repeats = reuses.assign(key=_keys(reuses, [*BUILD_KEY, "same_as"]))[["key", *RUN]]
-    repeated = rows.drop(columns=list(RUN)).assign(key=_keys(rows, [*BUILD_KEY, "run_date"]))
+    repeats = reuses.assign(key=key_strings(reuses, [*BUILD_KEY, "same_as"]))[["key", *RUN]]
+    repeated = rows.drop(columns=list(RUN)).assign(key=key_strings(rows, [*BUILD_KEY, "run_date"]))
     copies = repeats.merge(repeated, on="key", how="inner")[rows.columns]
     return pd.concat([rows, copies], ignore_index=True, sort=False)
 
@@ -70,12 +63,12 @@ def _latest_measured(rows: pd.DataFrame, reuses: pd.DataFrame) -> dict[str, tupl
     rows; found without writing the reruns out, which grow with every run."""
     newest: dict[str, tuple[str, str]] = {}  # build -> (its latest run's date, the run that measured it)
     dates = rows["run_date"].fillna("")
-    measured = zip(_keys(rows, BUILD_KEY), dates, dates, strict=True)
-    rerun = zip(_keys(reuses, BUILD_KEY), reuses["run_date"].fillna(""), reuses["same_as"].fillna(""), strict=True)
+    measured = zip(key_strings(rows), dates, dates, strict=True)
+    rerun = zip(key_strings(reuses), reuses["run_date"].fillna(""), reuses["same_as"].fillna(""), strict=True)
     for build, date, origin in [*measured, *rerun]:
         if build not in newest or str(date) >= newest[build][0]:
             newest[build] = (str(date), str(origin))
-    by_run = dict(iter(rows.groupby(_keys(rows, [*BUILD_KEY, "run_date"]), sort=False)))
+    by_run = dict(iter(rows.groupby(key_strings(rows, [*BUILD_KEY, "run_date"]), sort=False)))
     return {build: (origin, by_run[f"{build}|{origin}"]) for build, (_, origin) in newest.items()
             if f"{build}|{origin}" in by_run}
 
@@ -91,7 +84,7 @@ def append(rows: pd.DataFrame, store: Path) -> pd.DataFrame:
     stored, reuses = _stored(store)
     latest = _latest_measured(stored, reuses)
     fresh, repeated = [], []
-    for key, group in rows.groupby(_keys(rows, [*BUILD_KEY, "run_date"]), sort=False):
+    for key, group in rows.groupby(key_strings(rows, [*BUILD_KEY, "run_date"]), sort=False):
         origin, previous = latest.get(key.rsplit("|", 1)[0], (None, None))
         if previous is not None and _measurement(previous) == _measurement(group):
             first = group.iloc[0]
@@ -113,7 +106,6 @@ def latest_runs(table: pd.DataFrame) -> pd.DataFrame:
     lack a key or a date (an older store's) count as one group, dated earliest."""
     if table.empty:
         return table
-    frame = table.reindex(columns=["design", "target", "toolchain", "run_date"]).fillna("").astype(str)
-    key = frame["design"] + "|" + frame["target"] + "|" + frame["toolchain"]
-    newest = frame["run_date"].groupby(key).transform("max")
-    return table[frame["run_date"] == newest]
+    dates = table.reindex(columns=["run_date"])["run_date"].fillna("").astype(str)
+    newest = dates.groupby(key_strings(table)).transform("max")
+    return table[dates == newest]
