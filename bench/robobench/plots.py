@@ -9,6 +9,7 @@ import hashlib
 import io
 import json
 from collections.abc import Callable
+from functools import cache
 from pathlib import Path
 
 import matplotlib
@@ -191,20 +192,26 @@ def trends(store: pd.DataFrame, directory: Path) -> list[Path]:
     return save_figure(figure, directory, "trends")
 
 
-def _drawing_key(directory: Path, name: str, data: pd.DataFrame, options: str) -> str:
-    """What a figure's files follow from: its data, its options, where it goes, the project's code and published
-    data, and matplotlib."""
-    digest = hashlib.sha256()
+@cache
+def _code_digest() -> str:
+    """The project's code and published data, and matplotlib: once a process, not once a figure."""
+    digest = hashlib.sha256(matplotlib.__version__.encode())
     package = Path(__file__).parent
     for source in [*sorted(package.rglob("*.py")), *sorted(paper.PUBLISHED.parent.glob("*"))]:
         digest.update(str(source.relative_to(REPOSITORY)).encode() + b"\0" + source.read_bytes())
-    digest.update("\0".join([to_csv(data), options, str(directory.resolve()), name, matplotlib.__version__]).encode())
     return digest.hexdigest()
 
 
-def _unless_drawn(directory: Path, name: str, data: pd.DataFrame, options: str,
+def _drawing_key(directory: Path, name: str, data: str, options: str) -> str:
+    """What a figure's files follow from: its data (as CSV text), its options, where it goes, and the code."""
+    return hashlib.sha256("\0".join([_code_digest(), data, options, str(directory.resolve()), name]).encode()
+                          ).hexdigest()
+
+
+def _unless_drawn(directory: Path, name: str, data: str, options: str,
                   draw: Callable[[], list[Path]]) -> list[Path]:
-    """``draw()``, unless ``name``'s files are those drawn last time from the same key: a figure is the same bytes
+    """``draw()``, unless ``name``'s files are those drawn last time from the same key (``data``: the figure's
+    data as CSV text): a figure is the same bytes
     from the same data (salted SVG ids, no dates), so a no-op run skips drawing, most of its time. The keys live
     under build/, with each file's hash, so a file edited or removed since is drawn again."""
     def hashes(paths: list[Path]) -> dict[str, str]:
@@ -222,9 +229,9 @@ def _unless_drawn(directory: Path, name: str, data: pd.DataFrame, options: str,
 def write_plots(results: pd.DataFrame, store: pd.DataFrame, directory: Path,
                 compare: tuple[str, ...] = DEFAULT_COMPARE) -> list[Path]:
     # These three draw no run's date, commit or host: a rerun that measured the same draws nothing new.
-    drawn = results.drop(columns=["run_date", "git_commit", "host"], errors="ignore")
+    drawn = to_csv(results.drop(columns=["run_date", "git_commit", "host"], errors="ignore"))
     return [*_unless_drawn(directory, "fig9_resources", drawn, " ".join(compare),
                            lambda: fig9(results, directory, compare)),
             *_unless_drawn(directory, "families", drawn, "", lambda: families(results, directory)),
             *_unless_drawn(directory, "fmax", drawn, "", lambda: fmax(results, directory)),
-            *_unless_drawn(directory, "trends", store, "", lambda: trends(store, directory))]
+            *_unless_drawn(directory, "trends", to_csv(store), "", lambda: trends(store, directory))]

@@ -17,7 +17,7 @@ from robobench.cli import main
 from robobench.cores import REPOSITORY
 from robobench.plots import _unless_drawn
 from robobench.report import CHROMIUM
-from robobench.schema import RESULTS, read_table
+from robobench.schema import RESULTS, read_table, to_csv
 
 
 @pytest.fixture(scope="module")
@@ -128,11 +128,11 @@ def test_a_figure_is_drawn_again_exactly_when_its_data_or_its_files_change(tmp_p
     results = read_table(REPOSITORY / "reports" / "results.csv", RESULTS)
     fewer = results.head(10)
     for data in (results, results, fewer, fewer):
-        _unless_drawn(tmp_path, "figure", data, "", lambda data=data: draw(data))
+        _unless_drawn(tmp_path, "figure", to_csv(data), "", lambda data=data: draw(data))
     assert drawn == [len(results), len(fewer)]
     (tmp_path / "figure.svg").write_text("edited")
-    _unless_drawn(tmp_path, "figure", fewer, "", lambda: draw(fewer))
+    _unless_drawn(tmp_path, "figure", to_csv(fewer), "", lambda: draw(fewer))
     (tmp_path / "figure.png").unlink()
-    _unless_drawn(tmp_path, "figure", fewer, "", lambda: draw(fewer))
-    _unless_drawn(tmp_path, "figure", fewer, "other options", lambda: draw(fewer))
+    _unless_drawn(tmp_path, "figure", to_csv(fewer), "", lambda: draw(fewer))
+    _unless_drawn(tmp_path, "figure", to_csv(fewer), "other options", lambda: draw(fewer))
     assert drawn == [len(results), len(fewer), len(fewer), len(fewer), len(fewer)]
