@@ -18,7 +18,7 @@ NIGHTLY = os.environ.get("ROBOBENCH_SWEEP") == "1"
 @pytest.mark.parametrize("app", ["follower_1cam", "follower_2cam"])
 def test_a_still_ball_is_reached(app: str) -> None:
     config = app_config(app)
-    scenes = list(loop.scenes_of(config, 200, SEED, "still")) if NIGHTLY else loop.corner_scenes(config, SEED)
+    scenes = loop.scenes_of(config, 200, SEED, "still") if NIGHTLY else loop.corner_scenes(config, SEED)
     results = loop.run_scenes(config, scenes, jobs=2)
     summary = loop.summarize(results, 0.0)
     missed = [(r.index, round(r.final_distance_m, 2)) for r in results if not r.reached]

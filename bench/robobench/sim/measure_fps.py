@@ -28,7 +28,7 @@ def measure(app: str, scenes: int, seed: int, jobs: int) -> tuple[int, float]:
     config = app_config(app)
     build_model(config)
     start = time.perf_counter()
-    results = loop.run_scenes(config, list(loop.scenes_of(config, scenes, seed, "still")), jobs=jobs)
+    results = loop.run_scenes(config, loop.scenes_of(config, scenes, seed, "still"), jobs=jobs)
     return sum(r.frames for r in results), time.perf_counter() - start
 
 
