@@ -52,9 +52,9 @@ async def stream(dut, pixels: np.ndarray, rng: np.random.Generator | None = None
         if eof and index == last:
             eof_.value = 1
         await falling
-    dut.pix_valid.value = 0
-    dut.pix_sof.value = 0
-    dut.pix_eof.value = 0
+    valid.value = 0
+    sof.value = 0
+    eof_.value = 0
 
 
 async def result(dut, limit: int = 64) -> tuple[vision.Detection, int]:
