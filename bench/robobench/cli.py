@@ -12,6 +12,7 @@
     robobench merge CSV...    join results tables of separate runs (CI matrix jobs) into reports/results.*
     robobench tables          the paper's Tables 1 to 4 from the store (Markdown, HTML, LaTeX, CSV)
     robobench report          plots and the one-page HTML report of reports/results.csv; --screenshot PNG
+    robobench program APP     build the app for a board target and write it to the board with openFPGALoader
     robobench sim APP         the app's RTL in a closed loop with a simulated robot after a ball: seeded scenes,
                               whether and when it reached the ball, frames per second, the trajectory plot
 """
@@ -133,6 +134,12 @@ def command_sim(args: argparse.Namespace) -> int:
     from robobench.sim import cli as sim_cli  # numpy-heavy, and only this command needs it
 
     return sim_cli.run(args)
+
+
+def command_program(args: argparse.Namespace) -> int:
+    from robobench.program import program
+
+    return program(args.app, args.target, flash=args.flash, bitstream=args.bitstream, dry_run=args.dry_run)
 
 
 def _print_lines(lines: list[str]) -> None:
@@ -291,6 +298,18 @@ def parser() -> argparse.ArgumentParser:
                      help="also write an animation of the first scene: the top view beside the camera pictures")
     sim.add_argument("-j", "--jobs", type=int, default=os.cpu_count() or 1, help="scenes in parallel")
     sim.set_defaults(func=command_sim)
+
+    board = commands.add_parser("program", help="build an app for a board and program the board (openFPGALoader)",
+                                description="Build APP's board target (fusesoc run --build, into fusesoc's own work "
+                                            "root) and write the bitstream with openFPGALoader: to the FPGA's SRAM "
+                                            "by default, to the flash with --flash. Boards: ulx3s, alhambra2 (its "
+                                            "cable reaches only the flash), tangnano20k.")
+    board.add_argument("app", help="follower_1cam, follower_2cam, tracker_3cam, self_balancing, pwm_leds")
+    board.add_argument("--target", required=True, help="a board target of the app: ulx3s, alhambra2, tangnano20k, ...")
+    board.add_argument("--flash", action="store_true", help="write the configuration flash (kept over power-off)")
+    board.add_argument("--bitstream", type=Path, help="program this file instead of building")
+    board.add_argument("--dry-run", action="store_true", help="print the openFPGALoader command line only")
+    board.set_defaults(func=command_program)
     return top
 
 
