@@ -124,6 +124,23 @@ def built(line: str, work: Path, *names: str) -> Callable[[Path], None]:
     return check
 
 
+def programs_no_board(line: str, board: str) -> Callable[[Path], None]:
+    """A programming command on this machine, which has no board: it builds, runs openFPGALoader and ends in the
+    one line the README promises (or, without libftdi1, the line that says how to install it)."""
+    def check(_: Path) -> None:
+        done = shell(line)
+        assert done.returncode == 2, f"{line}\n{done.stdout[-2000:]}\n{done.stderr[-3000:]}"
+        last = done.stderr.strip().splitlines()[-1]
+        no_board = f"robobench: no {board} found on USB: is it plugged in, and do you have access to the device?"
+        assert last.startswith((no_board, "robobench: openFPGALoader cannot start: libftdi1.so.2 is missing")), last
+    return check
+
+
+def dry_run_tangnano(_: Path) -> None:
+    done = succeeds(".venv/bin/robobench program follower_1cam --target tangnano20k --dry-run")
+    assert done.stdout.split()[1:4] == ["-b", "tangnano20k", "-m"]
+
+
 BOARD_REPORTS = ("yosys.log", "yosys_stat.json", "next.log", "nextpnr_report.json")
 APPS = REPOSITORY / "build"
 
@@ -154,6 +171,13 @@ COMMANDS: dict[str, Callable[[Path], None]] = {
     ".venv/bin/fusesoc run --setup --target nexys4ddr fpga-robotics:apps:tracker_3cam":
         built(".venv/bin/fusesoc run --setup --target nexys4ddr fpga-robotics:apps:tracker_3cam",
               APPS / "fpga-robotics_apps_tracker_3cam_1.0.0" / "nexys4ddr", "*.tcl", "Makefile"),
+    ".venv/bin/robobench program follower_1cam --target ulx3s":
+        programs_no_board(".venv/bin/robobench program follower_1cam --target ulx3s", "ULX3S"),
+    ".venv/bin/robobench program follower_1cam --target ulx3s --flash":
+        programs_no_board(".venv/bin/robobench program follower_1cam --target ulx3s --flash", "ULX3S"),
+    ".venv/bin/robobench program self_balancing --target alhambra2":
+        programs_no_board(".venv/bin/robobench program self_balancing --target alhambra2", "Alhambra II"),
+    ".venv/bin/robobench program follower_1cam --target tangnano20k --dry-run": dry_run_tangnano,
     ".venv/bin/robobench sim follower_2cam --scenes 20": sim_follower,
     ".venv/bin/robobench sim self_balancing --scenes 6": sim_balance,
     ".venv/bin/fusesoc run --setup --build --target tangnano20k fpga-robotics:apps:follower_1cam":
