@@ -67,6 +67,12 @@ def the_test_command(_: Path) -> None:
         (REPOSITORY / ".ci" / "run").read_text()
 
 
+def installed(_: Path) -> None:
+    """The quick start's install: the package and its command are in the venv the tests run in."""
+    done = succeeds(".venv/bin/robobench --version")
+    assert done.stdout.startswith("robobench "), done.stdout
+
+
 def parse_fixtures(_: Path) -> None:
     done = succeeds(".venv/bin/robobench parse tests/fixtures/reports/diamond")
     for report in (REPOSITORY / "tests" / "fixtures" / "reports" / "diamond").iterdir():
@@ -148,6 +154,7 @@ APPS = REPOSITORY / "build"
 COMMANDS: dict[str, Callable[[Path], None]] = {
     "python3 -m venv .venv && .venv/bin/pip install -e . && .venv/bin/robobench run": main_job_small,
     "python3 -m venv .venv && .venv/bin/pip install -e '.[test]' && .venv/bin/pytest": the_test_command,
+    "python3 -m venv .venv && .venv/bin/pip install -e .": installed,
     ".venv/bin/robobench parse tests/fixtures/reports/diamond": parse_fixtures,
     f".venv/bin/robobench parse {MRP} --json": parse_json,
     ".venv/bin/robobench parse build/ --device iCE40HX4K-TQ144": parse_build,

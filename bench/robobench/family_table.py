@@ -21,6 +21,7 @@ from robobench.build import FRAME_SIZES
 from robobench.cores import target_parameters
 from robobench.fileio import write_atomically
 from robobench.matrix import matrix
+from robobench.paper import LIKE_FOR_LIKE_TARGET
 from robobench.schema import blank, cell_text
 from robobench.tables import (
     FORMATS,
@@ -56,7 +57,8 @@ class Family:
 
 
 FAMILIES = (
-    Family("ECP5", "ULX3S, LFE5U-85F, yosys + nextpnr-ecp5", "ulx3s", "nextpnr-ecp5", "LUT4", "DP16KD", 18432),
+    Family("ECP5", "ULX3S, LFE5U-85F, yosys + nextpnr-ecp5 (VGA screen)", LIKE_FOR_LIKE_TARGET, "nextpnr-ecp5", "LUT4",
+           "DP16KD", 18432),
     Family("iCE40", "Alhambra II, iCE40HX4K, yosys + nextpnr-ice40 (headless)", "alhambra2", "nextpnr-ice40", "LC",
            "RAM4K", 4096),
     Family("Gowin", "Tang Nano 20K, GW2AR-18, yosys + nextpnr-himbaechel-gowin (headless)", "tangnano20k",

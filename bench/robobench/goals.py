@@ -21,6 +21,7 @@ import pandas as pd
 
 from robobench import paper
 from robobench.fileio import write_atomically
+from robobench.paper import LIKE_FOR_LIKE_TARGET
 from robobench.schema import cell_text
 from robobench.tables import Selector, first_count, yosys_cells
 
@@ -73,16 +74,19 @@ def goals(published: pd.DataFrame) -> list[Goal]:
     found = []
     for app in CAMERA_APPS:
         found += [
-            Goal(app.design, "ulx3s", "DP16KD", BRAM, app.buffer_blocks, "<=",
+            Goal(app.design, LIKE_FOR_LIKE_TARGET, "DP16KD", BRAM, app.buffer_blocks, "<=",
                  "the physical limit: one 12-bit buffer per camera in whole 18-Kbit blocks",
                  (1, "RAM16K")),
+            Goal(app.design, "ulx3s", "DP16KD (DVI screen)", BRAM, app.buffer_blocks, "==",
+                 "the buffers at the limit with the screen sent as DVI: the link holds no memory, and a buffer "
+                 "the screen no longer read would be removed"),
             Goal(app.design, "ulx3s_paper", "DP16KD (paper architecture)", BRAM,
                  _published(published, 1, "RAM16K", app.design) or 0, "==",
                  "the published block RAM: the same architecture, the toolchain's effect alone", (1, "RAM16K")),
-            Goal(app.design, "ulx3s", "SLICE, packed", SLICES,
+            Goal(app.design, LIKE_FOR_LIKE_TARGET, "SLICE, packed", SLICES,
                  _published(published, 2, "Logic Slice", app.design) or 0, "<=",
                  "Diamond's slices (Table 2), the same unit" + DOES_MORE, (2, "Logic Slice")),
-            Goal(app.design, "ulx3s", "yosys cells", yosys_cells,
+            Goal(app.design, LIKE_FOR_LIKE_TARGET, "yosys cells", yosys_cells,
                  _published(published, 1, "Logic Slice", app.design) or 0, "<=",
                  "the paper's open flow (Table 1 'Logic Slice', a yosys cell count)" + DOES_MORE,
                  (1, "Logic Slice")),

@@ -22,6 +22,10 @@ from robobench.taxonomy import DIES, PACKAGE_IO, device_key, rated_capacity
 
 PUBLISHED = REPOSITORY / "reports" / "paper" / "resource_tables.csv"
 APPS = ("follower_1cam", "follower_2cam", "tracker_3cam")  # the paper's three camera robots
+# The apps' ULX3S open-flow build with the screen the published and the Diamond builds have (a VGA port): every
+# comparison reads it. The default ulx3s target sends the screen as DVI instead, which adds the link's logic and
+# its 125 MHz clock, a difference of design that no comparison may show as the tool's.
+LIKE_FOR_LIKE_TARGET = "ulx3s_vga"
 # The (class, unit) each published row counts, for its part's rated capacity.
 PUBLISHED_UNITS = {"RAM16K": ("bram", "DP16KD"), "Logic Slice": ("logic", "SLICE"), "IO Slice": ("io", "PIO"),
                    "Slice LUTs": ("logic", "LUT6"), "Slice Registers": ("ff", "FF"),

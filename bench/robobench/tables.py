@@ -27,7 +27,7 @@ from robobench import flows, paper
 from robobench.errors import RobobenchError
 from robobench.fileio import write_atomically
 from robobench.matrix import matrix
-from robobench.paper import APPS
+from robobench.paper import APPS, LIKE_FOR_LIKE_TARGET
 from robobench.schema import blank, cell_text
 from robobench.taxonomy import same_part
 
@@ -133,8 +133,9 @@ class TableSpec:
                 if source.toolchain == self.toolchain}
 
 
-def _both(target: str, toolchain: str, prefix: str = "") -> tuple[Source, ...]:
-    return (Source(f"{prefix}paper architecture", "paper", f"{target}_paper", toolchain),
+def _both(target: str, toolchain: str, prefix: str = "", paper: str | None = None) -> tuple[Source, ...]:
+    """The paper-architecture build (``paper``, default ``<target>_paper``) and the library's (``target``)."""
+    return (Source(f"{prefix}paper architecture", "paper", paper or f"{target}_paper", toolchain),
             Source(f"{prefix}this library", "library", target, toolchain))
 
 
@@ -143,7 +144,7 @@ ESTIMATE = "yosys-xc7 estimate, "
 
 TABLES = (
     TableSpec(1, "Open flow (yosys + nextpnr) on the ULX3S, LFE5U-85F", "yosys+nextpnr",
-              (Board("ULX3S", _both("ulx3s", "yosys+nextpnr")),),
+              (Board("ULX3S", _both(LIKE_FOR_LIKE_TARGET, "yosys+nextpnr", paper="ulx3s_paper")),),
               (Resource("RAM16K", "DP16KD blocks", first_count("nextpnr-ecp5", "bram", "DP16KD")),
                Resource("Logic Slice", "yosys cells, as the paper's open flow counted", yosys_cells),
                Resource("SLICE, packed", "SLICE sites nextpnr used", first_count("nextpnr-ecp5", "logic", "SLICE"),

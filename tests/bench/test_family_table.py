@@ -42,7 +42,7 @@ def result(results: pd.DataFrame, target: str, tool: str, native_name: str) -> p
 
 
 def test_each_family_counts_in_its_own_unit(table: pd.DataFrame, results: pd.DataFrame) -> None:
-    for family, target, tool, native, unit in (("ECP5", "ulx3s", "nextpnr-ecp5", "TRELLIS_COMB", "LUT4"),
+    for family, target, tool, native, unit in (("ECP5", "ulx3s_vga", "nextpnr-ecp5", "TRELLIS_COMB", "LUT4"),
                                                ("iCE40", "alhambra2", "nextpnr-ice40", "ICESTORM_LC", "LC"),
                                                ("Gowin", "tangnano20k", "nextpnr-himbaechel-gowin", "LUT4", "LUT4")):
         logic, placed = cell(table, family, "follower_1cam", "logic"), result(results, target, tool, native)

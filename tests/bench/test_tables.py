@@ -55,12 +55,12 @@ def test_the_paper_architecture_maps_to_the_published_block_ram(results: pd.Data
 def test_table1_compares_like_with_like(results: pd.DataFrame) -> None:
     table = long_table(results, TABLES[0], published())
     cells = cell(table, "follower_1cam", "Logic Slice", "library")
-    yosys = results[(results["design"] == "follower_1cam") & (results["target"] == "ulx3s")
+    yosys = results[(results["design"] == "follower_1cam") & (results["target"] == "ulx3s_vga")
                     & (results["tool"] == "yosys") & ~results["resource"].isin(["seconds", "peak_memory_mb"])]
     assert cells["used"] == yosys["used"].sum() and cells["published_used"] == 1846  # cells against cells
     packed = cell(table, "follower_1cam", "SLICE, packed", "library")
     assert packed["published_used"] == 437 and packed["published_table"] == 2  # slices against Diamond's slices
-    comb = results[(results["design"] == "follower_1cam") & (results["target"] == "ulx3s")
+    comb = results[(results["design"] == "follower_1cam") & (results["target"] == "ulx3s_vga")
                    & (results["native_name"] == "TRELLIS_COMB")]["used"].iloc[0]
     assert comb / 2 <= packed["used"] <= comb, "packed SLICEs lie between perfect packing and one LUT a slice"
     markdown = render(table, TABLES[0], "md")

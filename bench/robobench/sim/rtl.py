@@ -49,7 +49,7 @@ DROPPED_LINE_BYTES = 2
 CLK_HZ = 25_000_000
 FRAME_SECONDS = DATASHEET.frame_pclks() / CLK_HZ  # the sensor's own frame period at a 25 MHz XCLK: 32 ms
 APPS = ("follower_1cam", "follower_2cam", "tracker_3cam")
-BOARD_TARGET = "ulx3s"  # the app's parameters are those of its ULX3S build
+BOARD_TARGET = "ulx3s_vga"  # the app's parameters are those of its ULX3S build (the VGA one: no define)
 LOOP_DEFAULTS = {"DISPLAY": 0}
 VERILATOR_FLAGS = ("--cc", "--exe", "--build", "-O3", "--x-assign", "fast", "--x-initial", "fast", "--noassert",
                    "-Wno-fatal", "-Wno-lint", "-Wno-style", "-j", "2", "-MAKEFLAGS", "OPT_FAST=-O3 OPT_GLOBAL=-O3")

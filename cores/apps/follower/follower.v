@@ -18,11 +18,17 @@
 //
 // Parameters: CLK_IN_HZ (board clock), CLK_HZ (system clock made from it), SRC_WIDTH, SRC_HEIGHT, SCALE,
 // FORMAT (camera_line), FRONT_COLOR, REAR_COLOR, K_MAGN, K_STEER, LIMIT, HOLD_FRAMES (motor_ctrl), K_PAN,
-// SERVO_DIRECTION, SEARCH_US (servo_pan), SCK_HZ (gopigo3_spi), DISPLAY (0: no VGA), BPC, ZOOM_SHIFT (vga),
+// SERVO_DIRECTION, SEARCH_US (servo_pan), SCK_HZ (gopigo3_spi), DISPLAY (0: no screen), BPC, ZOOM_SHIFT (vga),
 // BUTTONS (width of btn), COLOR_BUTTON, VIEW_BUTTON, BUTTON_HZ, POWERUP_CYCLES (before the camera is configured),
 // PROCESSED_FRAME (1: the paper's architecture, a second, processed frame buffer per camera that the filtered view
 // shows; 0, the library's own: the filtered view is computed at read-out from the one buffer), PIXELS_PER_WORD
 // (frame_buffer's packing: by default 1 with the paper's architecture, as the published designs, else 3).
+//
+// The screen: on the vga_* pins (a VGA PMOD) by default; with the define FOLLOWER_DVI (the fusesoc parameter of
+// that name) on gpdi_dp[3:0] instead, as DVI for the board's HDMI connector: the same picture at 8 bits a channel
+// (each 4-bit value n sent as nn) through the dvi core, serialized at 5 x the pixel clock (sys_clock's clk_x5) and
+// sent by the board's DDR outputs (ddr_out). The define changes the ports, which a parameter cannot; only boards
+// whose files have clk_x5 and ddr_out (the ULX3S) take it.
 `default_nettype none
 `include "frame_address.vh"
 
@@ -70,11 +76,15 @@ module follower #(
     output wire              spi_sck,
     output wire              spi_mosi,
     output wire              spi_cs_n,
+`ifdef FOLLOWER_DVI
+    output wire [3:0]        gpdi_dp   // DVI lanes: 0 blue, 1 green, 2 red, 3 clock
+`else
     output wire [BPC-1:0]    vga_r,
     output wire [BPC-1:0]    vga_g,
     output wire [BPC-1:0]    vga_b,
     output wire              vga_hs,
     output wire              vga_vs
+`endif
 );
 
     localparam integer WIDTH  = SRC_WIDTH / SCALE;
@@ -85,9 +95,16 @@ module follower #(
 
     // Clocks and resets: the system domain waits for the PLL; each camera domain gets a synchronized copy.
     wire sys_clk, cam_clk, locked;
+`ifdef FOLLOWER_DVI
+    wire clk_x5;
+    sys_clock #(.IN_HZ(CLK_IN_HZ), .OUT_HZ(CLK_HZ)) clocks (
+        .clk_in(clk), .clk_sys(sys_clk), .clk_cam(cam_clk), .clk_x5(clk_x5), .locked(locked)
+    );
+`else
     sys_clock #(.IN_HZ(CLK_IN_HZ), .OUT_HZ(CLK_HZ)) clocks (
         .clk_in(clk), .clk_sys(sys_clk), .clk_cam(cam_clk), .locked(locked)
     );
+`endif
     reg [3:0] reset_shift;
     initial reset_shift = 4'hf;  // the FPGA starts in reset, before the PLL is even locked
     always @(posedge sys_clk) reset_shift <= {reset_shift[2:0], !locked};
@@ -212,9 +229,14 @@ module follower #(
     );
 
     // Debug screen.
+`ifdef FOLLOWER_DVI
+    wire [BPC-1:0] vga_r, vga_g, vga_b;
+    wire           vga_hs, vga_vs, vga_de;
+`else
+    wire           vga_de;
+`endif
     generate
         if (DISPLAY != 0) begin : screen
-            wire unused_active;
             // With the processed frame the camera lines return the filtered view; without, vga filters at read-out.
             wire [NCAM-1:0] filter_at_readout = (PROCESSED_FRAME != 0) ? {NCAM{1'b0}} : {NCAM{filtered}};
             vga #(
@@ -223,15 +245,30 @@ module follower #(
             ) display (
                 .clk(sys_clk), .rst(rst), .filtered(filter_at_readout), .color(colors), .centroid(centroid),
                 .proximity(proximity), .rd_addr(rd_addr), .rd_data(rd_data), .vga_r(vga_r), .vga_g(vga_g),
-                .vga_b(vga_b), .hsync(vga_hs), .vsync(vga_vs), .active(unused_active)
+                .vga_b(vga_b), .hsync(vga_hs), .vsync(vga_vs), .active(vga_de)
             );
         end else begin : no_screen
             assign rd_addr = {AW{1'b0}};
             assign {vga_r, vga_g, vga_b} = {3 * BPC{1'b0}};
-            assign {vga_hs, vga_vs} = 2'b11;
+            assign {vga_hs, vga_vs, vga_de} = 3'b110;
             wire [12*NCAM-1:0] unused_rd_data = rd_data;
         end
     endgenerate
+`ifdef FOLLOWER_DVI
+    // The BPC-bit channel widened to 8 bits by repeating it (its top 8 bits), so full scale stays full scale.
+    localparam integer REPEAT = (8 + BPC - 1) / BPC;
+    localparam integer WIDE = BPC * REPEAT;
+    wire [WIDE-1:0] red_wide = {REPEAT{vga_r}}, green_wide = {REPEAT{vga_g}}, blue_wide = {REPEAT{vga_b}};
+    wire [7:0] tmds;
+    dvi #(.BITS_PER_CLOCK(2)) link (
+        .clk(sys_clk), .rst(rst), .red(red_wide[WIDE-1 -: 8]), .green(green_wide[WIDE-1 -: 8]),
+        .blue(blue_wide[WIDE-1 -: 8]), .hsync(vga_hs), .vsync(vga_vs), .de(vga_de), .clk_fast(clk_x5),
+        .tmds(tmds)
+    );
+    ddr_out #(.WIDTH(4)) lanes (.clk(clk_x5), .d(tmds), .q(gpdi_dp));
+`else
+    wire unused_vga_de = vga_de;
+`endif
 
     assign led = {front_color, configured, front_proximity != 3'd0, front_proximity};
 

@@ -4,9 +4,10 @@
 // clock) or a plain one (1: 10x). The fast clock must be a PLL output locked to the pixel clock at exactly
 // 10 / BITS_PER_CLOCK times its frequency.
 // The pixel clock domain flips a flag with each new character; the fast domain synchronizes the flag (two
-// registers) and loads the character when the flag changes, so it reads a character at least two fast clocks after
-// it changed and at least two before it changes again, whatever the phase between the clocks. The output lags the
-// character by the synchronizer.
+// registers), registers its change as `load` (so the shift register's select comes straight from a flip-flop: the
+// fast clock's paths are one LUT deep) and loads the held character a clock later: at least three fast clocks
+// after it changed and at least one before it changes again, whatever the phase between the clocks. The output
+// lags the character by the synchronizer.
 //
 // Parameters: BITS_PER_CLOCK (1 or 2).
 // Reset: none needed: from power-up the shift register holds zeros, and within the first character period after
@@ -31,11 +32,13 @@ module tmds_serializer #(
     reg [9:0] held;
     reg       flag;
     reg [2:0] flag_sync;  // two synchronizer stages, then the previous value for the change
+    reg       load;
     reg [9:0] shift;
     initial begin  // the FPGA's power-up values
         held = 10'd0;
         flag = 1'b0;
         flag_sync = 3'b000;
+        load = 1'b0;
         shift = 10'd0;
     end
     always @(posedge clk) begin
@@ -45,7 +48,8 @@ module tmds_serializer #(
 
     always @(posedge clk_fast) begin
         flag_sync <= {flag_sync[1:0], flag};
-        if (flag_sync[2] != flag_sync[1]) shift <= held;
+        load <= flag_sync[2] != flag_sync[1];
+        if (load) shift <= held;
         else shift <= {{BITS_PER_CLOCK{1'b0}}, shift[9:BITS_PER_CLOCK]};
     end
     assign out = shift[BITS_PER_CLOCK-1:0];
