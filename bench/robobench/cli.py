@@ -85,7 +85,8 @@ def command_regress(args: argparse.Namespace) -> int:
     builds = read_builds(args.results)
     if args.update_baseline:
         path, accepted = regress.accept(current, args.baseline, builds)
-        print(f"baseline updated: {path} ({len(current)} rows of this run, {len(accepted)} in all)")
+        ran = len(builds) if builds is not None else "every"
+        print(f"baseline updated: {path} (the rows of {ran} builds of this run, {len(accepted)} rows in all)")
         return 0
     verdict = regress.evaluate(current, args.baseline, builds)
     report = verdict.markdown()

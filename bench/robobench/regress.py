@@ -17,7 +17,7 @@ import pandas as pd
 
 from robobench.errors import RobobenchError
 from robobench.fileio import write_atomically
-from robobench.results import update
+from robobench.results import key_strings, update
 from robobench.schema import RESULTS, blank, cell_text, empty, read_table, to_csv
 
 KEY = ["design", "target", "device", "toolchain", "tool", "resource", "native_name", "clock"]
@@ -213,6 +213,10 @@ def accept(current: pd.DataFrame, baseline: Path, ran: pd.DataFrame | None = Non
     in ``baseline``/results.csv, the others stay. Returns the file and the whole new baseline."""
     path = baseline / BASELINE_NAME
     base = read_table(path, RESULTS) if path.exists() else empty(RESULTS)
-    accepted = update(base, current, ran if ran is not None else current)
+    ran = ran if ran is not None else current
+    # Only the run's builds: the results table also holds the rows of builds this run did not run, which the
+    # baseline keeps as they were (adding them again would count each of those metrics twice).
+    rows = current[key_strings(current).isin(set(key_strings(ran)))]
+    accepted = update(base, rows, ran)
     write_atomically(path, to_csv(accepted))
     return path, accepted

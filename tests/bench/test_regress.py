@@ -142,7 +142,8 @@ def test_improvements_and_noise_pass() -> None:
     assert not regress.failed(changes, RULES)
     assert changes["status"].value_counts().get("improved") == 1
     report = regress.render(changes, RULES)
-    assert report.startswith("## Regression gate: PASS") and "| improved | follower_1cam | ulx3s |" in report
+    target = run.loc[row_of(run, "follower_1cam", "nextpnr", "TRELLIS_COMB"), "target"].iloc[0]
+    assert report.startswith("## Regression gate: PASS") and f"| improved | follower_1cam | {target} |" in report
 
 
 def test_other_tool_versions_are_not_compared() -> None:
@@ -181,6 +182,25 @@ def test_only_the_runs_builds_are_compared(tmp_path: Path, gate) -> None:
 def test_a_lost_metric_fails() -> None:
     run = BASELINE.drop(row_of(BASELINE, "follower_1cam", "nextpnr", "DP16KD"))
     assert regress.compare(run, BASELINE, RULES)["status"].value_counts().get("missing") == 1
+
+
+def test_update_baseline_after_a_filtered_run_keeps_every_other_row_once(tmp_path: Path) -> None:
+    """A filtered run's results.csv holds every build's rows, its builds.csv only the builds it ran: only those
+    are accepted, and every other metric stays in the baseline once."""
+    baseline = tmp_path / "baseline"
+    shutil.copytree(BASELINE_DIR, baseline)
+    others = BASELINE[BASELINE["design"] != "camera_line"]
+    ran = injected(BASELINE[BASELINE["design"] == "camera_line"], ("camera_line", "yosys", "DP16KD"), "bram")
+    results = tmp_path / "results.csv"
+    results.write_text(to_csv(pd.concat([others, ran], ignore_index=True)))
+    builds = ran[["design", "target", "toolchain"]].drop_duplicates().assign(status="built")
+    (tmp_path / "builds.csv").write_text(builds.to_csv(index=False))
+    assert main(["regress", "--results", str(results), "--baseline", str(baseline), "--update-baseline"]) == 0
+    accepted = read_table(baseline / "results.csv", RESULTS)
+    assert len(accepted) == len(BASELINE)
+    camera = accepted[(accepted["design"] == "camera_line") & (accepted["native_name"] == "DP16KD")
+                      & (accepted["target"] == "synth_ecp5")]["used"].tolist()
+    assert camera == [ran[(ran["native_name"] == "DP16KD") & (ran["target"] == "synth_ecp5")]["used"].iloc[0]]
 
 
 def test_update_baseline_replaces_only_the_runs_builds(tmp_path: Path, capsys) -> None:
