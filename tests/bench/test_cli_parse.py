@@ -23,7 +23,7 @@ CONTRACT_KEYS = {"file", "tool", "tool_version", "device", "family", "resource",
 
 
 def test_parse_json_lines_carry_the_contract_keys(fixture_text) -> None:
-    fixture_text("quartus/quartus18.1.1_cyclone10lp_10cl025_cyc1000.fit.summary")  # skip cleanly without shared/
+    fixture_text("quartus/quartus18.1.1_cyclone10lp_10cl025_cyc1000.fit.summary")  # a missing fixture fails by name
     said = robobench("parse", str(FIXTURES / "quartus"), str(FIXTURES / "icetime"), "--json")
     assert said.returncode == 0, said.stderr
     records = [json.loads(line) for line in said.stdout.splitlines()]
