@@ -60,6 +60,38 @@ def failures_of(results_xml: Path) -> list[Failure]:
     return found
 
 
+@dataclass(frozen=True)
+class Bench:
+    """One cocotb test module on one core's model: what its build and its runs share."""
+
+    vlnv: str
+    toplevel: str
+    test_module: str
+    parameters: Mapping[str, object]
+    extra_sources: Sequence[Path]
+    plusargs: Sequence[str]
+    environment: Mapping[str, str]
+
+    def build(self, runner: Runner, build_dir: Path, trace: str | None = None) -> None:
+        """The Verilator model in ``build_dir``; with ``trace`` ("fst" or "vcd"), one that can write that trace."""
+        waves = ["--trace-fst"] if trace == "fst" else []
+        runner.build(sources=[*hdl_sources(self.vlnv), *self.extra_sources], includes=hdl_include_dirs(self.vlnv),
+                     hdl_toplevel=self.toplevel, parameters=dict(self.parameters), build_dir=build_dir,
+                     build_args=[*BUILD_ARGS, *waves], timescale=("1ns", "1ps"), waves=trace is not None)
+
+    def run(self, runner: Runner, build_dir: Path, **options: object) -> Path:
+        """Run the module in ``build_dir`` (the files it hands the simulation are its own); returns its results
+        file, removed first so that a run that dies before writing one is not read as the last one's."""
+        results_xml = build_dir / f"{self.test_module}.results.xml"
+        results_xml.unlink(missing_ok=True)
+        with contextlib.suppress(SystemExit):  # under pytest the runner exits on a failing test
+            runner.test(test_module=self.test_module, hdl_toplevel=self.toplevel, build_dir=build_dir,
+                        test_dir=build_dir, parameters=dict(self.parameters), extra_env=dict(self.environment),
+                        results_xml=str(results_xml), plusargs=list(self.plusargs), **options)
+        assert results_xml.is_file(), f"the simulation of {self.test_module} wrote no results ({results_xml})"
+        return results_xml
+
+
 def run_cocotb(vlnv: str, toplevel: str, test_module: str, parameters: Mapping[str, object],
                settings: Mapping[str, object] | None = None, testcase: str | None = None,
                extra_sources: Sequence[Path] = (), plusargs: Sequence[str] = ()) -> None:
@@ -68,25 +100,17 @@ def run_cocotb(vlnv: str, toplevel: str, test_module: str, parameters: Mapping[s
     parameter) with bench_parameters.setting; ``extra_sources`` (a test-side top level) go after the core's."""
     tag = "_".join(f"{name}{value}" for name, value in sorted(parameters.items())) or "default"
     build_dir = SIM_BUILD / toplevel / tag
+    # The bench imports from tests/ (models) and tests/cores (the bench modules).
+    environment = {"PYTHONPATH": os.pathsep.join([str(Path(__file__).parents[1]), str(Path(__file__).parent)]),
+                   **{PARAMETER_PREFIX + name: str(value) for name, value in parameters.items()},
+                   **{SETTING_PREFIX + name: str(value) for name, value in (settings or {}).items()}}
+    bench = Bench(vlnv, toplevel, test_module, parameters, extra_sources, plusargs, environment)
+    runner = get_runner("verilator")
     # xdist may run two tests of one build (same top level and parameters) at once: one builds and runs, the
     # other waits, then finds the model up to date.
     with holding(build_dir, "cocotb build"):
-        runner = get_runner("verilator")
-        runner.build(sources=[*hdl_sources(vlnv), *extra_sources], includes=hdl_include_dirs(vlnv),
-                     hdl_toplevel=toplevel, parameters=dict(parameters), build_dir=build_dir,
-                     build_args=BUILD_ARGS, timescale=("1ns", "1ps"))
-        results_xml = build_dir / f"{test_module}.results.xml"
-        # The bench runs in its build directory (the files it hands the simulation are its own) and imports from
-        # tests/ (models) and tests/cores (the bench modules).
-        environment = {"PYTHONPATH": os.pathsep.join([str(Path(__file__).parents[1]), str(Path(__file__).parent)]),
-                       **{PARAMETER_PREFIX + name: str(value) for name, value in parameters.items()},
-                       **{SETTING_PREFIX + name: str(value) for name, value in (settings or {}).items()}}
-        results_xml.unlink(missing_ok=True)  # so a run that dies before writing it is not read as the last one
-        with contextlib.suppress(SystemExit):  # under pytest the runner exits on a failing test
-            runner.test(test_module=test_module, hdl_toplevel=toplevel, build_dir=build_dir, test_dir=build_dir,
-                        parameters=dict(parameters), extra_env=environment, testcase=testcase,
-                        results_xml=str(results_xml), plusargs=list(plusargs))
-        assert results_xml.is_file(), f"the simulation of {test_module} wrote no results ({results_xml})"
+        bench.build(runner, build_dir)
+        results_xml = bench.run(runner, build_dir, testcase=testcase)
         total, failed = get_results(results_xml)
         assert total > 0, f"no cocotb test ran from {test_module}"
         if failed == 0:
@@ -94,27 +118,18 @@ def run_cocotb(vlnv: str, toplevel: str, test_module: str, parameters: Mapping[s
         failures = failures_of(results_xml)
         first = failures[0] if failures else Failure("?", "", float("nan"), "")
         trace = build_dir / f"{test_module}.{trace_format()}"
-    trace_failure(runner, vlnv, toplevel, test_module, parameters, extra_sources, plusargs, environment, build_dir,
-                  first, trace)
+    trace_failure(runner, bench, build_dir, first, trace)
     raise AssertionError(f"{failed} cocotb test(s) failed in {test_module} (see {results_xml}); the first, "
                          f"{first.test}, at {first.time_ns:.1f} ns (seed {first.seed}): {first.message}\n"
                          f"waveform: {trace} (open it with `surfer {trace}` or `gtkwave {trace}`)")
 
 
-def trace_failure(runner: Runner, vlnv: str, toplevel: str, test_module: str, parameters: Mapping[str, object],
-                  extra_sources: Sequence[Path], plusargs: Sequence[str], environment: Mapping[str, str],
-                  build_dir: Path, failure: Failure, trace: Path) -> None:
+def trace_failure(runner: Runner, bench: Bench, build_dir: Path, failure: Failure, trace: Path) -> None:
     """Run the failed test again, with its seed, on a model built with tracing (FST or VCD, as ``trace`` is
-    named), writing ``trace``."""
-    fst = trace.suffix == ".fst"
-    wave_dir = build_dir.with_name(build_dir.name + ("-waves" if fst else "-waves-vcd"))
+    named), writing ``trace``; it fails again: the trace is what it is run for."""
+    kind = trace.suffix.lstrip(".")
+    wave_dir = build_dir.with_name(build_dir.name + ("-waves" if kind == "fst" else "-waves-vcd"))
     with holding(wave_dir, "cocotb build"):
-        runner.build(sources=[*hdl_sources(vlnv), *extra_sources], includes=hdl_include_dirs(vlnv),
-                     hdl_toplevel=toplevel, parameters=dict(parameters), build_dir=wave_dir,
-                     build_args=[*BUILD_ARGS, *(["--trace-fst"] if fst else [])], timescale=("1ns", "1ps"),
-                     waves=True)
-        with contextlib.suppress(SystemExit):  # it fails again: the trace is what it is run for
-            runner.test(test_module=test_module, hdl_toplevel=toplevel, build_dir=wave_dir, test_dir=wave_dir,
-                        parameters=dict(parameters), extra_env=dict(environment), testcase=failure.test,
-                        seed=failure.seed or None, waves=True, test_args=["--trace-file", str(trace)],
-                        results_xml=str(wave_dir / f"{test_module}.results.xml"), plusargs=list(plusargs))
+        bench.build(runner, wave_dir, trace=kind)
+        bench.run(runner, wave_dir, testcase=failure.test, seed=failure.seed or None, waves=True,
+                  test_args=["--trace-file", str(trace)])

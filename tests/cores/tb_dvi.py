@@ -54,9 +54,10 @@ async def two_frames_decoded_from_the_lanes(dut) -> None:
     rgb = np.stack([np.where(de[2 - k], data[2 - k], 0) for k in range(3)], axis=1)  # red, green, blue
     expected = content.expected(ZOOM_SHIFT, 4) * 17  # a 4-bit channel n sent as the byte nn
     visible = check_frames(hsync, vsync, rgb, expected)
-    first = np.flatnonzero(visible)[: display.SCREEN_W * display.SCREEN_H]
+    shown = np.flatnonzero(visible)
+    first = shown[: display.SCREEN_W * display.SCREEN_H]
     imageio.imwrite(PICTURE, rgb[first].reshape(display.SCREEN_H, display.SCREEN_W, 3).astype(np.uint8))
-    span = slice(np.flatnonzero(visible)[0], np.flatnonzero(visible)[-1] + 1)
+    span = slice(shown[0], shown[-1] + 1)
     assert (de[0][span] == visible[span]).all(), "the data enable is exactly the picture"
 
     for k in range(3):

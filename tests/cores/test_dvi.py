@@ -27,7 +27,8 @@ def test_dvi(parameters: dict[str, int]) -> None:
     picture = dump.with_name("decoded_frame.png")
     run_cocotb("fpga-robotics:display:vga", "dvi_bench", "tb_dvi", parameters,
                extra_sources=[*hdl_sources("fpga-robotics:vision:frame_buffer"),
-                              *hdl_sources("fpga-robotics:display:dvi"), BENCH_HDL / "dvi_bench.v"],
+                              *hdl_sources("fpga-robotics:display:dvi"),
+                              BENCH_HDL / "buffered_screen.v", BENCH_HDL / "dvi_bench.v"],
                settings={"DUMP": dump, "PICTURE": picture}, plusargs=[f"+dvi_dump={dump}"])
     if parameters["NCAM"] == 1:
         assert np.array_equal(imageio.imread(picture), imageio.imread(SHOWN)), f"{SHOWN} is not this frame"

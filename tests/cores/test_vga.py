@@ -19,5 +19,6 @@ def test_vga(parameters: dict[str, int]) -> None:
     dump = SIM_BUILD / "vga_bench" / "_".join(f"{k}{v}" for k, v in sorted(parameters.items())) / "screen.txt"
     dump.parent.mkdir(parents=True, exist_ok=True)
     run_cocotb("fpga-robotics:display:vga", "vga_bench", "tb_vga", parameters,
-               extra_sources=[*hdl_sources("fpga-robotics:vision:frame_buffer"), BENCH_HDL / "vga_bench.v"],
+               extra_sources=[*hdl_sources("fpga-robotics:vision:frame_buffer"),
+                              BENCH_HDL / "buffered_screen.v", BENCH_HDL / "vga_bench.v"],
                settings={"DUMP": dump}, plusargs=[f"+vga_dump={dump}"])

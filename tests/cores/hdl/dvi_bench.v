@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// dvi_bench: the vga core reading real frame buffers (as vga_bench), its picture (4 bits a channel, widened to 8
+// dvi_bench: the vga core reading real frame buffers (buffered_screen), its picture (4 bits a channel, widened to 8
 // by repeating the nibble) and syncs through the dvi core. The test drives clk_fast (the 5x clock); the pixel clock
 // is clk_fast divided by five here, as the PLL's outputs are locked on the board. While `record` is high every
 // clk_fast cycle appends the four lanes' two bits, {lane 3 .. lane 0} with each lane's first bit low, as two hex
@@ -39,27 +39,15 @@ module dvi_bench #(
         clk <= (divide == 3'd4) || (divide < 3'd2);  // high for the first 3 of the 5 fast clocks
     end
 
-    wire [AW-1:0]      rd_addr;
-    wire [12*NCAM-1:0] rd_data;
-    genvar k;
-    generate
-        for (k = 0; k < NCAM; k = k + 1) begin : camera
-            frame_buffer #(.WIDTH(WIDTH), .HEIGHT(HEIGHT), .BITS(12), .PIXELS_PER_WORD(PIXELS_PER_WORD)) buffer (
-                .wr_clk(clk), .wr_en(wr_en && wr_cam == k), .wr_addr(wr_addr), .wr_data(wr_data),
-                .rd_clk(clk), .rd_addr(rd_addr), .rd_data(rd_data[12*k +: 12])
-            );
-        end
-    endgenerate
-
     wire [3:0] r, g, b;
     wire       hsync, vsync, active;
-    vga #(
-        .NCAM(NCAM), .WIDTH(WIDTH), .HEIGHT(HEIGHT), .PIXELS_PER_WORD(PIXELS_PER_WORD), .ZOOM_SHIFT(ZOOM_SHIFT),
-        .BPC(4)
-    ) display (
+    buffered_screen #(
+        .NCAM(NCAM), .WIDTH(WIDTH), .HEIGHT(HEIGHT), .ZOOM_SHIFT(ZOOM_SHIFT), .BPC(4),
+        .PIXELS_PER_WORD(PIXELS_PER_WORD)
+    ) screen (
         .clk(clk), .rst(rst), .filtered(filtered), .color(color), .centroid(centroid), .proximity(proximity),
-        .rd_addr(rd_addr), .rd_data(rd_data), .vga_r(r), .vga_g(g), .vga_b(b), .hsync(hsync), .vsync(vsync),
-        .active(active)
+        .wr_en(wr_en), .wr_cam(wr_cam), .wr_addr(wr_addr), .wr_data(wr_data), .vga_r(r), .vga_g(g), .vga_b(b),
+        .hsync(hsync), .vsync(vsync), .active(active)
     );
 
     wire [7:0] tmds;

@@ -1,7 +1,6 @@
 // SPDX-License-Identifier: MIT
-// vga_bench: the vga core reading real frame buffers (the library's frame_buffer, written by the test through
-// their write ports), with every pixel clock's output appended to a text file while `record` is high, so a
-// test can rebuild whole frames from the pins. Test-side only.
+// vga_bench: the vga core reading real frame buffers (buffered_screen), with every pixel clock's output appended
+// to a text file while `record` is high, so a test can rebuild whole frames from the pins. Test-side only.
 `default_nettype none
 `include "frame_address.vh"
 
@@ -33,26 +32,13 @@ module vga_bench #(
     output wire               active
 );
 
-    wire [AW-1:0]      rd_addr;
-    wire [12*NCAM-1:0] rd_data;
-
-    genvar k;
-    generate
-        for (k = 0; k < NCAM; k = k + 1) begin : camera
-            frame_buffer #(.WIDTH(WIDTH), .HEIGHT(HEIGHT), .BITS(12), .PIXELS_PER_WORD(PIXELS_PER_WORD)) buffer (
-                .wr_clk(clk), .wr_en(wr_en && wr_cam == k), .wr_addr(wr_addr), .wr_data(wr_data),
-                .rd_clk(clk), .rd_addr(rd_addr), .rd_data(rd_data[12*k +: 12])
-            );
-        end
-    endgenerate
-
-    vga #(
-        .NCAM(NCAM), .WIDTH(WIDTH), .HEIGHT(HEIGHT), .PIXELS_PER_WORD(PIXELS_PER_WORD), .ZOOM_SHIFT(ZOOM_SHIFT),
-        .BPC(BPC)
-    ) display (
+    buffered_screen #(
+        .NCAM(NCAM), .WIDTH(WIDTH), .HEIGHT(HEIGHT), .ZOOM_SHIFT(ZOOM_SHIFT), .BPC(BPC),
+        .PIXELS_PER_WORD(PIXELS_PER_WORD)
+    ) screen (
         .clk(clk), .rst(rst), .filtered(filtered), .color(color), .centroid(centroid), .proximity(proximity),
-        .rd_addr(rd_addr), .rd_data(rd_data), .vga_r(vga_r), .vga_g(vga_g), .vga_b(vga_b),
-        .hsync(hsync), .vsync(vsync), .active(active)
+        .wr_en(wr_en), .wr_cam(wr_cam), .wr_addr(wr_addr), .wr_data(wr_data), .vga_r(vga_r), .vga_g(vga_g),
+        .vga_b(vga_b), .hsync(hsync), .vsync(vsync), .active(active)
     );
 
     integer dump;
