@@ -270,7 +270,8 @@ PART_PATTERNS = [
     # LFE5U-85F-6BG381C, LFE5UM-45F-8BG381C, LFE5UM5G-85F-8BG381I: the M/5G variants share the die's fabric.
     re.compile(r"^(?P<die>LFE5U)(?:M5G|M)?(?P<size>-\d+F)(?:-\d?(?P<package>[A-Z]{2}\d+)[CI]?)?$", re.I),
     re.compile(r"^(?P<die>iCE40[A-Z]{2}\d+K)(?:-(?P<package>[A-Z]+\d+))?$", re.I),
-    re.compile(r"^(?P<die>XC7[AKVZ]\d+T?)(?P<package>[A-Z]+\d+)?(?:-\d\w*)?$", re.I),
+    # xc7a100tcsg324-1; Vivado's timing summary drops the "xc" and puts a dash before the package: 7z020-clg484
+    re.compile(r"^(?:XC)?(?P<die>7[AKVZ]\d+T?)-?(?P<package>[A-Z]+\d+)?(?:-\d\w*)?$", re.I),
     re.compile(r"^(?P<die>10CL\d{3})[YZ](?P<package>[EFMU]\d+)[CIA]\d+G?$", re.I),
     # GW2AR-LV18QN88C8/I7: die GW2AR-18 (the voltage letters and the grades are not the die's)
     re.compile(r"^(?P<die>GW\d[A-Z]+)-[A-Z]{2}(?P<gowin_size>\d+)(?P<package>[A-Z]+\d+)[A-Z]*\d(?:/I\d)?$", re.I),
@@ -285,6 +286,7 @@ def device_key(part: str | None) -> tuple[str | None, str | None]:
             groups = match.groupdict()
             die = groups["die"].upper() + (groups.get("size") or "").upper()
             die = "iCE40" + die[5:] if die.startswith("ICE40") else die
+            die = "XC" + die if die.startswith("7") else die
             die = f"{die}-{groups['gowin_size']}" if groups.get("gowin_size") else die
             package = (groups.get("package") or "").upper() or None
             return die, package

@@ -79,6 +79,12 @@ HEADLINES: dict[str, dict] = {
     "vivado/vivado2025.2_xc7a100t_utilization_synth.rpt": dict(  # "Slice LUTs*": synthesis estimate
         device="xc7a100tcsg324-1", version="2025.2", counts={
             "Slice LUTs": (93, 63400), "Slice Registers": (106, 126800), "Bonded IOB": (34, 210)}),
+    # Setup WNS 8.939 and 3.941 ns on 13.474 and 10.105 ns periods: 1000 / 4.535 and 1000 / 6.164 MHz. The MMCM's
+    # input sys_clk, its feedback and clk_out2 (one ODDR) have only pulse-width checks, so no Fmax.
+    "vivado/vivado2018.2_xc7z020_top_timing_summary_routed.rpt": dict(
+        device="7z020-clg484", family="Zynq-7000", version="2018.2", date="2020-03-08T18:41:04", fmax={
+            "clk_out1_video_clock": (220.507, 74.219, True), "clk_out3_video_clock": (162.232, 98.958, True)},
+        absent=("sys_clk", "clk_out2_video_clock", "clkfbout_video_clock")),
     "quartus/quartus18.1.1_cyclone10lp_10cl025_cyc1000.fit.summary": dict(
         device="10CL025YU256C8G", version="18.1.1", date="2020-03-01T20:46:08", counts={
             "Total logic elements": (2541, 24624), "Total combinational functions": (2256, 24624),
@@ -180,6 +186,7 @@ def test_headline_numbers(relative: str, fixture_text) -> None:
     for name, (fmax, constraint, met) in expected.get("fmax", {}).items():
         record = records[name]
         assert (record.fmax_mhz, record.constraint_mhz, record.met) == (fmax, constraint, met), name
+    assert not set(expected.get("absent", ())) & set(records)
 
 
 def test_every_fixture_is_covered(fixture_text) -> None:

@@ -65,6 +65,33 @@ def test_vivado_timing_without_clocks_is_an_error() -> None:
         vivado.parse_timing_summary(VIVADO_TIMING.split("| Clock Summary")[0], "t.rpt")
 
 
+
+def without_clock_rows(report: str) -> str:
+    """The report with its Clock Summary and Intra Clock Table emptied, as Vivado writes them for a design with
+    no clock (the headers and rules stay)."""
+    kept = [line for line in report.splitlines(keepends=True) if not line.startswith(("sys_clk", "pix_clk"))]
+    return "".join(kept)
+
+
+def test_vivado_timing_with_an_empty_clock_table_is_a_report_of_no_clocks() -> None:
+    assert vivado.parse_timing_summary(without_clock_rows(VIVADO_TIMING), "t.rpt") == []
+
+
+def test_vivado_timing_error_names_the_line_of_a_misaligned_value() -> None:
+    # A WNS shifted right into the TNS column: the row is not the layout Vivado writes.
+    broken = VIVADO_TIMING.replace("sys_clk             2.500", "sys_clk               2.500    ")
+    line = next(n for n, x in enumerate(broken.splitlines(), 1) if x.startswith("sys_clk") and "2.500" in x)
+    with pytest.raises(ParseError, match=rf"t\.rpt:{line}: expected values aligned under the columns"):
+        vivado.parse_timing_summary(broken, "t.rpt")
+
+
+def test_vivado_clock_of_the_intra_table_missing_from_the_summary_is_an_error_at_its_line() -> None:
+    broken = VIVADO_TIMING.replace("pix_clk     {0.000 20.000}       40.000          25.000\n", "")
+    line = next(n for n, x in enumerate(broken.splitlines(), 1) if x.startswith("pix_clk"))
+    with pytest.raises(ParseError, match=rf"t\.rpt:{line}: expected a clock of the 'Clock Summary'"):
+        vivado.parse_timing_summary(broken, "t.rpt")
+
+
 def fmax_table(corner: str, mhz: float, restricted: float) -> str:
     return (f"+-----------------------------------------------------+\n"
             f"; {corner} Model Fmax Summary                       ;\n"

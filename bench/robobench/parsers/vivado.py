@@ -8,8 +8,10 @@ part of "Slice LUTs", keeps the "*" of "Slice LUTs*" (synthesis estimates) in th
 reads only LUTs, registers, block RAM and DSPs. Here every row of the resource sections becomes a record
 with its parent; "Bonded IOB" is the I/O count, never "Bonded IOPADs" (the Zynq PS's fixed pads).
 
-From ``report_timing_summary``: the "Clock Summary" gives each clock's period and the "Intra Clock Table"
-its setup WNS; Fmax = 1000 / (period - WNS) MHz, met when WNS >= 0.
+From ``report_timing_summary``: the "Clock Summary" gives each clock's period and frequency (generated clocks
+indented under their source) and the "Intra Clock Table" its setup WNS; Fmax = 1000 / (period - WNS) MHz, met
+when WNS >= 0. A clock whose WNS cell is blank has no setup paths and so no Fmax (its pulse-width slack is
+another check, not a path's).
 """
 
 from __future__ import annotations
@@ -98,46 +100,94 @@ def parse_utilization(text: str, path: str) -> list[Record]:
     return records
 
 
-CLOCK_ROW = re.compile(r"^(?P<clock>\S+)\s+\{[^}]*\}\s+(?P<period>\d+\.\d+)\s+(?P<frequency>\d+\.\d+)\s*$")
-INTRA_ROW = re.compile(r"^(?P<clock>\S+)\s+(?P<wns>-?\d+\.\d+)\s+(?P<tns>-?\d+\.\d+)\s+\d+\s+\d+")
-
-
+CLOCK_ROW = re.compile(r"^\s*(?P<clock>\S+)\s+\{[^}]*\}\s+(?P<period>\d+\.\d+)\s+(?P<frequency>\d+\.\d+)\s*$")
 SECTION_RULE = re.compile(r"^-{20,}\s*$")
+COLUMN_RULE = re.compile(r"-+")
+FLOAT = re.compile(r"^-?\d+\.\d+$")
 
 
-def _section(lines: list[str], title: str) -> list[str]:
-    """The body of a timing-summary section: after its boxed ``| Title`` header, up to the next box."""
+def _section(lines: list[str], title: str) -> tuple[int, list[str]] | None:
+    """(index of its first line, body) of a timing-summary section: after its boxed ``| Title`` header, up to the
+    next box; None when the report has no such section."""
     start = next((i for i, line in enumerate(lines) if line.strip() == f"| {title}"), None)
     if start is None:
-        return []
+        return None
     body = []
     for line in lines[start + 3:]:
         if SECTION_RULE.match(line):
             break
         body.append(line)
-    return body
+    return start + 3, body
+
+
+def _columns(path: str, first: int, body: list[str], title: str) -> tuple[int, list[str], list[dict[str, str]]]:
+    """(line index, column names, rows) of the one table of a section. Vivado right-aligns every number at the end
+    of its column's rule of dashes and leaves a cell blank where the clock has no such path (a clock with only
+    pulse-width checks has no WNS): a cell is the token that ends inside its column, never the next one along.
+    Clock names are indented under the clock they are generated from; the name is the row's first token."""
+    header_at = next((k for k, line in enumerate(body) if line.strip()), None)
+    if header_at is None or header_at + 1 >= len(body) or not body[header_at + 1].lstrip().startswith("-"):
+        raise ParseError(path, first + (header_at or 0) + 1, f"the {title!r} table's header and rule of dashes",
+                         repr(body[header_at].strip()[:40]) if header_at is not None else "none")
+    rule = body[header_at + 1]
+    ends = [match.end() for match in COLUMN_RULE.finditer(rule)]
+    names = body[header_at].split("  ")
+    names = [name.strip() for name in names if name.strip()]
+    if len(names) != len(ends):
+        raise ParseError(path, first + header_at + 1, f"one column name per rule of dashes in {title!r}",
+                         f"{len(names)} names for {len(ends)} columns")
+    rows = []
+    for offset, line in enumerate(body[header_at + 2:], start=header_at + 2):
+        if not line.strip():
+            continue
+        tokens = list(re.finditer(r"\S+", line))
+        row = {names[0]: tokens[0].group()}
+        for token in tokens[1:]:
+            column = next((k for k in range(1, len(ends)) if ends[k - 1] < token.end() <= ends[k]), None)
+            if column is None or names[column] in row:
+                raise ParseError(path, first + offset + 1, f"values aligned under the columns of {title!r}",
+                                 repr(token.group()[:40]))
+            row[names[column]] = token.group()
+        row["_line"] = str(first + offset + 1)
+        rows.append(row)
+    return first + header_at, names, rows
 
 
 def parse_timing_summary(text: str, path: str) -> list[Record]:
+    """Fmax per clock from the setup analysis: 1000 / (period - setup WNS). A clock with no setup paths (its WNS
+    cell blank: only pulse-width checks, such as a PLL's input and feedback clocks) has no Fmax; a report whose
+    clock table is empty is a valid report of a design without clocks."""
     require_complete(text, path)
     lines = report_lines(text)
     fields = _header(lines)
     version = VERSION.search(fields.get("Tool Version", ""))
     date = iso_date(fields["Date"]) if "Date" in fields else None
     maker = RecordMaker(path, "vivado", version.group(1) if version else None, fields.get("Device"), VIVADO, date)
-    periods = {m.group("clock"): float(m.group("period"))
-               for m in map(CLOCK_ROW.match, _section(lines, "Clock Summary")) if m}
-    if not periods:
-        raise ParseError(path, 1, "a 'Clock Summary' table with clock periods", "none")
+    summary = _section(lines, "Clock Summary")
+    if summary is None:
+        raise ParseError(path, len(lines), "a '| Clock Summary' section", "end of file")
+    clocks = {m.group("clock"): (float(m.group("period")), float(m.group("frequency")))
+              for m in map(CLOCK_ROW.match, summary[1]) if m}
+    if not clocks:
+        return []
+    intra = _section(lines, "Intra Clock Table")
+    if intra is None:
+        raise ParseError(path, len(lines), "an '| Intra Clock Table' section after the clocks", "end of file")
+    _, names, rows = _columns(path, *intra, "Intra Clock Table")
+    wns_column = next((name for name in names if name.startswith("WNS")), None)
+    if wns_column is None:
+        raise ParseError(path, intra[0] + 1, "a WNS(ns) column in the 'Intra Clock Table'", repr(names[:3]))
     records = []
-    for match in filter(None, map(INTRA_ROW.match, _section(lines, "Intra Clock Table"))):
-        clock = match.group("clock")
-        if clock not in periods:
-            continue
-        period, wns = periods[clock], float(match.group("wns"))
+    for row in rows:
+        clock, line = row[names[0]], int(row["_line"])
+        if clock not in clocks:
+            raise ParseError(path, line, "a clock of the 'Clock Summary'", repr(clock[:40]))
+        if wns_column not in row:
+            continue  # no setup paths: no Fmax, whatever its pulse-width slack
+        if not FLOAT.match(row[wns_column]):
+            raise ParseError(path, line, f"a WNS in ns for {clock}", repr(row[wns_column][:40]))
+        (period, frequency), wns = clocks[clock], float(row[wns_column])
         if period - wns <= 0:
-            raise ParseError(path, 1, f"a WNS below the period of {clock}", f"{wns}")
-        records.append(maker.fmax(clock, clock, 1000.0 / (period - wns), round(1000.0 / period, 3), wns >= 0))
-    if not records:
-        raise ParseError(path, 1, "an 'Intra Clock Table' row for a clock of the Clock Summary", "none")
+            raise ParseError(path, line, f"a WNS below the period of {clock}", f"{wns}")
+        records.append(maker.fmax(clock, clock, 1000.0 / (period - wns), frequency, wns >= 0))
     return records
