@@ -23,6 +23,7 @@ import argparse
 import json
 import os
 import sys
+import warnings
 from collections.abc import Sequence
 from importlib import metadata
 from pathlib import Path
@@ -33,6 +34,7 @@ from robobench import imports, matrix, pipeline, regress
 from robobench.cores import REPOSITORY
 from robobench.errors import RobobenchError
 from robobench.goals import write_goals
+from robobench.parsers.common import ReportNote
 from robobench.parsers.detect import parse_paths
 from robobench.plots import DEFAULT_COMPARE
 from robobench.publish import publish, write_every_table
@@ -326,11 +328,19 @@ def use_libraries(roots: Sequence[Path] | None) -> None:
     os.environ["FUSESOC_CORES"] = os.pathsep.join([*(str(root.resolve()) for root in roots), *existing])
 
 
+def _print_report_note(message, category, *_args, **_kwargs) -> None:  # warnings.showwarning's signature
+    """A report's note outside `parse` (a run reading its builds) as one line, not Python's warning format."""
+    print(f"note: {message}" if issubclass(category, ReportNote) else warnings.formatwarning(
+        message, category, *_args[:2]).rstrip(), file=sys.stderr)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
     try:
         use_libraries(getattr(args, "cores_root", None))
-        return args.func(args)
+        with warnings.catch_warnings():  # restores the caller's warning display on return
+            warnings.showwarning = _print_report_note
+            return args.func(args)
     except RobobenchError as error:
         print(f"robobench: {error}", file=sys.stderr)
         return 2

@@ -14,6 +14,7 @@ import pytest
 from robobench.cores import REPOSITORY
 from robobench.errors import ParseError
 from robobench.parsers.builddir import read_build_directory
+from robobench.parsers.common import ReportNote
 from robobench.parsers.detect import parse_text
 from robobench.toolchain.launcher import NEXTPNR_REPORT, NEXTPNR_ROUTED
 
@@ -128,6 +129,14 @@ HEADLINES: dict[str, dict] = {
         device=None, family="ECP5", counts={
             "TRELLIS_COMB": (2792, 83640), "TRELLIS_FF": (959, 83640), "DP16KD": (60, 208), "TRELLIS_IO": (58, 365)},
         fmax={"$glbnet$I_ov_display.clk": (58.46, 50.0, True)}),
+    # 900 MHz asked of a 3-bit counter: 555.25 MHz after placement (an Info line), 583.43 MHz after routing, printed
+    # as a Warning under --timing-allow-fail and as an ERROR without it. The final figure is the routed one.
+    "nextpnr/nextpnr-ecp5-0.11.1_lfe5u85f_counter3_allow_fail_nextpnr.log": dict(
+        device=None, family="ECP5", counts={"TRELLIS_COMB": (4, 83640), "TRELLIS_FF": (3, 83640)},
+        fmax={"clk$TRELLIS_IO_IN": (583.43, 900.0, False)}),
+    "nextpnr/nextpnr-ecp5-0.11.1_lfe5u85f_counter3_failed_nextpnr.log": dict(
+        device=None, family="ECP5", counts={"TRELLIS_COMB": (4, 83640)},
+        fmax={"clk$TRELLIS_IO_IN": (583.43, 900.0, False)}),
     "nextpnr/nextpnr-ecp5_lfe5u25f_hub75_nextpnr.log": dict(
         device=None, family="ECP5", counts={"TRELLIS_COMB": (75, 24288), "DP16KD": (3, 56), "TRELLIS_IO": (16, 197)},
         fmax={"$glbnet$clk$TRELLIS_IO_IN": (273.75, 25.0, True)}),
@@ -212,6 +221,27 @@ def test_a_place_and_route_that_stopped_is_refused_where_it_stopped(fixture_text
                                          r"finished normally\.', found end of file$"):
         parse_text(text, path)
 
+
+
+ALLOW_FAIL = "nextpnr/nextpnr-ecp5-0.11.1_lfe5u85f_counter3_allow_fail_nextpnr.log"
+
+
+def test_a_log_cut_after_its_last_figure_is_read_with_a_note(fixture_text) -> None:
+    text, path = fixture_text(ALLOW_FAIL)
+    lines = text.splitlines(keepends=True)
+    final = next(n for n, line in enumerate(lines) if line.startswith("Warning: Max frequency"))
+    with pytest.warns(ReportNote, match=rf"{final + 3}: cut after its last figure"):
+        records = {r.native_name: r for r in parse_text("".join(lines[:final + 3]), path)}
+    assert records["clk$TRELLIS_IO_IN"].fmax_mhz == 583.43  # the routed figure, never the placed one
+    assert records["TRELLIS_COMB"].used == 4
+
+
+def test_a_log_cut_before_its_routed_figures_is_refused(fixture_text) -> None:
+    text, path = fixture_text(ALLOW_FAIL)
+    lines = text.splitlines(keepends=True)
+    routed = next(n for n, line in enumerate(lines) if line.startswith("Info: Routing complete."))
+    with pytest.raises(ParseError, match=rf"log:{routed + 5}: expected nextpnr's closing"):
+        parse_text("".join(lines[:routed + 5]), path)
 
 def test_radiant_timing_is_refused_in_one_line(fixture_text) -> None:
     text, path = fixture_text("radiant/radiant2024.1_ice40up5k_lab7_impl_1.twr")

@@ -7,10 +7,22 @@ import dataclasses
 import datetime
 import json
 import re
+import warnings
 
 from robobench.errors import ParseError
 from robobench.records import Record
 from robobench.taxonomy import ClassUnit, capacity, classify, family_of
+
+
+class ReportNote(UserWarning):
+    """What a reader of a report that did parse should know (a log cut after its last figure, a capacity the
+    report prints that the rated part disagrees with): raised as a warning, so parsers stay functions of their
+    text; :func:`robobench.parsers.detect.parse_paths` collects them as notes."""
+
+
+def note(path: str, line: int, text: str) -> None:
+    warnings.warn(ReportNote(f"{path}:{line}: {text}"), stacklevel=2)
+
 
 NUMBER = re.compile(r"^\d{1,3}(?:,\d{3})+$|^\d+$|^\d*\.\d+$")
 

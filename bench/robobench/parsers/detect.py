@@ -9,13 +9,14 @@ returns its records or raises :class:`ParseError` (``unknown report`` when no re
 from __future__ import annotations
 
 import re
+import warnings
 from collections.abc import Callable, Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from robobench.errors import ParseError, RobobenchError
 from robobench.parsers import builddir, icetime, lattice, nextpnr, quartus, vivado, yosys
-from robobench.parsers.common import with_device
+from robobench.parsers.common import ReportNote, with_device
 from robobench.records import Record
 from robobench.taxonomy import device_key, family_of
 
@@ -100,6 +101,7 @@ def parse_text(text: str, path: str) -> list[Record]:
 
 
 def parse_file(path: Path) -> list[Record]:
+    """The records of one report; its notes (:class:`ReportNote`) are warnings, see :func:`parse_file_noting`."""
     try:
         text = read_text(path)
     except FileNotFoundError:
@@ -107,6 +109,16 @@ def parse_file(path: Path) -> list[Record]:
     except OSError as error:
         raise RobobenchError(f"{path}: cannot be read: {error.strerror or error}") from None
     return parse_text(text, str(path))
+
+
+def parse_file_noting(path: Path, notes: list[str]) -> list[Record]:
+    """:func:`parse_file`, with the report's notes appended to ``notes`` instead of warned."""
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always", ReportNote)
+        try:
+            return parse_file(path)
+        finally:
+            notes += [str(w.message) for w in caught if issubclass(w.category, ReportNote)]
 
 
 @dataclass
@@ -171,7 +183,7 @@ def parse_paths(paths: Sequence[Path], device: str | None = None) -> Parsed:
             if walked and path.parent in builds and builddir.handled(path):
                 continue
             try:
-                found = parse_file(path)
+                found = parse_file_noting(path, result.notes)
             except UnknownReport as error:
                 if walked:
                     passed_over.append(path)

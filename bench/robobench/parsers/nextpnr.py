@@ -2,8 +2,12 @@
 """nextpnr (ECP5, iCE40): the ``--report`` JSON and the log.
 
 The log prints "Device utilisation" (tab-indented ``BEL: used/ available percent%`` lines) and
-"Max frequency for clock" after placement and again after routing: the last of each is final, and a log
-without nextpnr's closing "Program finished normally." is a cut or failed run, so it is refused.
+"Max frequency for clock" after placement and again after routing: the last of each is final. The final line's
+prefix says how the clock fared, not whether it is a figure: ``Info:`` when met, ``Warning:`` when failed under
+``--timing-allow-fail``, ``ERROR:`` when failed otherwise (nextpnr's timing log, 0.1 to 0.11).
+A log without nextpnr's closing "Program finished normally." is read only when it was cut after its last
+figure (its utilisation, and Fmax lines after "Routing complete."), with a note that says so; else it is a cut
+or failed run, refused.
 """
 
 from __future__ import annotations
@@ -11,7 +15,7 @@ from __future__ import annotations
 import re
 
 from robobench.errors import ParseError
-from robobench.parsers.common import RecordMaker, load_json, report_lines, require_complete
+from robobench.parsers.common import RecordMaker, load_json, note, report_lines, require_complete
 from robobench.records import Record
 from robobench.taxonomy import GOWIN, OPEN_FLOW
 
@@ -19,9 +23,11 @@ from robobench.taxonomy import GOWIN, OPEN_FLOW
 CLOCK_NET = re.compile(r"^(?:\$glbnet\$)?(?P<name>.+?)(?:\$TRELLIS_IO_IN|\$SB_IO_IN(?:_\$glb_clk)?|\$glb_clk)?$")
 UTILISATION = re.compile(r"^Info: Device utilisation:\s*$")
 BEL_LINE = re.compile(r"^Info:\s+(\S+):\s+(\d+)/\s*(\d+)\s+\d+%\s*$")
-FMAX_LINE = re.compile(r"^Info: Max frequency for clock\s+'(?P<net>[^']+)': (?P<fmax>\d+(?:\.\d+)?) MHz "
-                       r"\((?P<verdict>PASS|FAIL) at (?P<constraint>\d+(?:\.\d+)?) MHz\)\s*$")
+FMAX_LINE = re.compile(r"^(?:Info|Warning|ERROR): Max frequency for clock\s+'(?P<net>[^']+)': "
+                       r"(?P<fmax>\d+(?:\.\d+)?) MHz"
+                       r" \((?P<verdict>PASS|FAIL) at (?P<constraint>\d+(?:\.\d+)?) MHz\)\s*$")
 FINISHED = "Info: Program finished normally."
+ROUTED = "Info: Routing complete."
 VERSION_IN_CREATOR = re.compile(r"\(Version nextpnr-(\S+?)\)")
 NEXTPNR_FAMILY = {"TRELLIS_": "ECP5", "ICESTORM_": "iCE40", "SB_": "iCE40", "MUX2_LUT": "Gowin"}
 BEL_TABLES = {"Gowin": GOWIN}  # else the ECP5 and iCE40 names
@@ -190,7 +196,10 @@ def parse_log(text: str, path: str, tool: str = "nextpnr", tool_version: str | N
               device: str | None = None) -> list[Record]:
     require_complete(text, path)
     lines = report_lines(text)
-    if not any(line.strip() == FINISHED for line in lines[-5:]):
+    finished = any(line.strip() == FINISHED for line in lines[-5:])
+    routed = max((i for i, line in enumerate(lines) if line.strip() == ROUTED), default=None)
+    fmax_lines = [(i, match) for i, match in ((i, FMAX_LINE.match(line)) for i, line in enumerate(lines)) if match]
+    if not finished and (routed is None or not any(i > routed for i, _ in fmax_lines)):
         raise ParseError(path, len(lines), f"nextpnr's closing {FINISHED!r}", "end of file")
     starts = [i for i, line in enumerate(lines) if UTILISATION.match(line)]
     if not starts:
@@ -203,14 +212,13 @@ def parse_log(text: str, path: str, tool: str = "nextpnr", tool_version: str | N
         bels.append((match.group(1), int(match.group(2)), int(match.group(3))))
     if not bels:
         raise ParseError(path, starts[-1] + 2, "'BEL: used/ available' lines", repr(lines[starts[-1] + 1][:40]))
+    if not finished:
+        note(path, len(lines), f"cut after its last figure (no {FINISHED!r}): read to the Fmax after routing")
+        fmax_lines = [(i, match) for i, match in fmax_lines if i > routed]
     family = family_from_bels([b[0] for b in bels])
     maker = RecordMaker(path, tool, tool_version, device, BEL_TABLES.get(family or "", OPEN_FLOW), family=family)
     records = _utilisation_records(maker, bels)
-    final: dict[str, re.Match[str]] = {}
-    for line in lines:
-        match = FMAX_LINE.match(line)
-        if match:
-            final[match.group("net")] = match  # after routing overwrites after placement
+    final = {match.group("net"): match for _, match in fmax_lines}  # after routing overwrites after placement
     for net, match in sorted(final.items()):
         records.append(maker.fmax(net, clock_name(net), float(match.group("fmax")),
                                   float(match.group("constraint")), match.group("verdict") == "PASS"))
