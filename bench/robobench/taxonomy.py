@@ -127,7 +127,10 @@ DIAMOND: dict[str, ClassUnit] = {
     "Number of logic LUT4s": ("logic", "LUT4"),
     "Number used as distributed RAM": ("lutram", "LUT4"),
     "Number used as ripple logic": ("carry", "LUT4"),
-    "Number of ripple logic": ("carry", "LUT4"),
+    "Number of ripple logic": ("carry", "ripple slice"),  # Radiant: a slice of two LUT4s and their carry
+    "Number of ripple logic (LUT4s)": ("carry", "LUT4"),
+    "Number of inserted feedthru LUT4s": ("logic", "LUT4"),
+    "Number of replicated LUT4s": ("logic", "LUT4"),
     "Number used as shift registers": ("logic", "LUT4"),
     "Number of PIO sites used": ("io", "PIO"),
     "Number of IO sites used": ("io", "PIO"),
@@ -135,6 +138,9 @@ DIAMOND: dict[str, ClassUnit] = {
     "Number of EBRs": ("bram", "RAM4K"),
     "Number of PLLs": ("pll", "PLL"),
     "Number of DCC": ("clock_buffer", "DCC"),
+    "Number of DCCA": ("clock_buffer", "DCCA"),
+    "EFB used": ("other", "EFB"),  # MachXO2/3's embedded function block (I2C, SPI, timer, flash): "Yes" is 1 of 1
+    "Number of PIO sites used (JTAG)": ("io", "PIO"),  # "152 + 4(JTAG)": the JTAG pins, part of the total
     "Number of DSPs": ("dsp", "MAC16"),
     "MULT18X18D": ("dsp", "MULT18X18D"),
     "MULT9X9D": ("dsp", "MULT9X9D"),
@@ -143,6 +149,8 @@ DIAMOND: dict[str, ClassUnit] = {
     "PRADD18A": ("dsp", "PRADD18A"),
     "PRADD9A": ("dsp", "PRADD9A"),
     "Number of Used DSP MULT Sites": ("dsp", "MULT9 site"),
+    "Number of Used DSP ALU Sites": ("dsp", "ALU site"),
+    "Number of Used DSP PRADD Sites": ("dsp", "PRADD site"),
     # par "Device utilization summary"
     "SLICE": ("logic", "SLICE"),
     "SLICE (est.)": ("logic", "SLICE"),
@@ -237,6 +245,9 @@ DIES: dict[str, dict[ClassUnit, int]] = {
                  ("bram", "bit"): 46 * 18432, ("lutram", "bit"): 41472, ("dsp", "MULT18X18"): 48, ("pll", "PLL"): 2},
     "GW1NR-9": {("logic", "LUT4"): 8640, ("ff", "FF"): 6480, ("carry", "ALU"): 6480, ("bram", "BSRAM"): 26,
                 ("bram", "bit"): 26 * 18432, ("lutram", "bit"): 17280, ("dsp", "MULT18X18"): 20, ("pll", "PLL"): 2},
+    # MachXO2 family data sheet, table 1-1; an EBR is a 9-Kbit block (not the ECP5's 18-Kbit DP16KD).
+    "LCMXO2-4000HC": {("logic", "LUT4"): 4320, ("ff", "FF"): 4320, ("logic", "SLICE"): 2160, ("bram", "EBR9K"): 10,
+                      ("pll", "PLL"): 2},
     "10CL025": {("logic", "LE"): 24624, ("ff", "FF"): 24624, ("bram", "bit"): 608256,
                 ("dsp", "9-bit multiplier"): 132, ("pll", "PLL"): 4},
     "10CL080": {("logic", "LE"): 81264, ("ff", "FF"): 81264, ("bram", "bit"): 2810880, ("bram", "M9K"): 305,
@@ -245,6 +256,12 @@ DIES: dict[str, dict[ClassUnit, int]] = {
 # nextpnr's and Diamond's ECP5 package names -> the package letters of the part number.
 ECP5_PACKAGES = {"CABGA256": "BG256", "CABGA381": "BG381", "CABGA554": "BG554", "CABGA756": "BG756",
                  "CSFBGA285": "MG285", "CSFBGA285C": "MG285"}
+# Diamond's MachXO2 / MachXO3 package names -> the package letters of the part number (the families' ordering
+# information: LCMXO2-4000HC-4BG256C is the caBGA256).
+MACHXO_PACKAGES = {"CABGA256": "BG256", "CABGA332": "BG332", "CABGA324": "BG324", "CSBGA132": "MG132",
+                   "CSFBGA121": "MG121", "TQFP100": "TG100", "TQFP144": "TG144", "QFN32": "SG32", "QFN48": "SG48",
+                   "QFN72": "SG72", "FTBGA256": "FTG256", "FPBGA484": "FG484"}
+LATTICE_PACKAGES = {**ECP5_PACKAGES, **MACHXO_PACKAGES}
 # User I/O per (die, package).
 PACKAGE_IO: dict[tuple[str, str], tuple[str, int]] = {
     ("LFE5U-85F", "BG381"): ("PIO", 205),
@@ -261,6 +278,8 @@ PACKAGE_IO: dict[tuple[str, str], tuple[str, int]] = {
 FAMILY_OF_DIE = [
     (re.compile(r"^LFE5U"), "ECP5"),
     (re.compile(r"^iCE40"), "iCE40"),
+    (re.compile(r"^LCMXO2"), "MachXO2"),
+    (re.compile(r"^LCMXO3"), "MachXO3"),
     (re.compile(r"^XC7A"), "Artix-7"),
     (re.compile(r"^XC7Z"), "Zynq-7000"),
     (re.compile(r"^10CL"), "Cyclone 10 LP"),
@@ -269,6 +288,8 @@ FAMILY_OF_DIE = [
 PART_PATTERNS = [
     # LFE5U-85F-6BG381C, LFE5UM-45F-8BG381C, LFE5UM5G-85F-8BG381I: the M/5G variants share the die's fabric.
     re.compile(r"^(?P<die>LFE5U)(?:M5G|M)?(?P<size>-\d+F)(?:-\d?(?P<package>[A-Z]{2}\d+)[CI]?)?$", re.I),
+    # LCMXO2-4000HC-4BG256C, LCMXO3LF-6900C-5BG256C: the die keeps its voltage letters (HC, HE, ZE, C, E)
+    re.compile(r"^(?P<die>LCMXO(?:2|3LF|3L|3D)-\d+(?:HC|HE|ZE|C|E)?)(?:-\d(?P<package>[A-Z]+\d+)[CI]?)?$", re.I),
     re.compile(r"^(?P<die>iCE40[A-Z]{2}\d+K)(?:-(?P<package>[A-Z]+\d+))?$", re.I),
     # xc7a100tcsg324-1; Vivado's timing summary drops the "xc" and puts a dash before the package: 7z020-clg484
     re.compile(r"^(?:XC)?(?P<die>7[AKVZ]\d+T?)-?(?P<package>[A-Z]+\d+)?(?:-\d\w*)?$", re.I),

@@ -38,6 +38,12 @@ HEADLINES: dict[str, dict] = {
         device="LFE5U-45F-6MG285C", version="3.9.0.99.2", counts={
             "Number of registers": (497, 44202), "Number of SLICEs": (704, 21924), "Number of LUT4s": (1189, 43848),
             "Number of PIO sites used": (11, 118), "Number of block RAMs": (0, 108), "Number of PLLs": (1, 4)}),
+    # MachXO2: "152 + 4(JTAG) out of 207 (75%)" is 156 sites (Diamond's 75 %), and its block RAM is the 9-Kbit EBR.
+    D + "diamond3.14_lcmxo2-4000hc_sdram_controller_impl1.mrp": dict(
+        device="LCMXO2-4000HC-4BG256C", family="MachXO2", version="3.14.0.75.2", date="2025-03-20T21:21:33", counts={
+            "Number of registers": (131, 4941), "Number of SLICEs": (76, 2160), "Number of LUT4s": (151, 4320),
+            "Number of PIO sites used": (156, 207), "Number of PIO sites used (JTAG)": (4, None),
+            "Number of block RAMs": (0, 10), "Number of DCCA": (0, 8), "Number of PLLs": (0, 2), "EFB used": (0, 1)}),
     D + "diamond3.13_lfe5u85f_sdr_hls_top_impl.par": dict(
         device="LFE5U-85F-6BG381", version="3.13.0.56.2", counts={
             "PIO (prelim)": (22, 365), "PIO (prelim) bonded": (22, 205), "SLICE": (1681, 41820), "EBR": (1, 208),
@@ -255,6 +261,45 @@ def test_quartus_children_name_their_parent(fixture_text) -> None:
     assert records["Dedicated logic registers"].parent == "Total logic elements"
     assert records["Total registers"].parent is None
     assert (records["Total logic elements"].resource, records["Total logic elements"].unit) == ("logic", "LE")
+
+
+def test_machxo2_block_ram_and_clock_buffers_are_in_their_own_units(fixture_text) -> None:
+    text, path = fixture_text(D + "diamond3.14_lcmxo2-4000hc_sdram_controller_impl1.mrp")
+    records = {r.native_name: r for r in parse_text(text, path)}
+    assert (records["Number of block RAMs"].resource, records["Number of block RAMs"].unit) == ("bram", "EBR9K")
+    assert (records["Number of DCCA"].resource, records["Number of PIO sites used"].resource) == ("clock_buffer", "io")
+    assert records["Number of PIO sites used (JTAG)"].parent == "Number of PIO sites used"
+
+
+def test_diamond_dsp_components_name_the_sites_they_take(fixture_text) -> None:
+    """Two MULT18X18D are the 4 MULT9 sites Diamond counts below them: the DSPs are counted once."""
+    text, path = fixture_text(D + "diamond3.13_lfe5u85f_sdr_hls_top_impl.mrp")
+    dsp = [r for r in parse_text(text, path) if r.resource == "dsp"]
+    assert {(r.native_name, r.unit, r.used) for r in dsp if r.parent is None} == {
+        ("Number of Used DSP MULT Sites", "MULT9 site", 4), ("Number of Used DSP ALU Sites", "ALU site", 0),
+        ("Number of Used DSP PRADD Sites", "PRADD site", 0)}
+    assert {r.parent for r in dsp if r.native_name == "MULT18X18D"} == {"Number of Used DSP MULT Sites"}
+
+
+# Radiant's Design Summary of an iCE40UP5K design with carry chains, as a public README quotes it (no whole report
+# with ripple logic was found): 1035 + 139 + 1 + 138 = 1313 LUT4s, the 138 being 69 ripple slices.
+RADIANT_RIPPLE = """\
+   Number of LUT4s:           1313 out of  5280 (25%)
+      Number of logic LUT4s:             1035
+      Number of inserted feedthru LUT4s: 139
+      Number of replicated LUT4s:          1
+      Number of ripple logic:             69 (138 LUT4s)
+"""
+
+
+def test_radiant_ripple_slices_are_not_lut4s(fixture_text) -> None:
+    text, path = fixture_text("radiant/radiant2024.1_ice40up5k_lab7_impl_1.mrp")
+    start, end = text.index("   Number of LUT4s:"), text.index("   Number of IO sites used:")
+    records = parse_text(text[:start] + RADIANT_RIPPLE + text[end:], path)
+    lut4 = {r.native_name: r.used for r in records if r.unit == "LUT4"}
+    assert lut4.pop("Number of LUT4s") == 1313 == sum(lut4.values())
+    ripple = next(r for r in records if r.native_name == "Number of ripple logic")
+    assert (ripple.used, ripple.unit, ripple.parent) == (69, "ripple slice", "Number of LUT4s")
 
 
 def test_units_never_mix_lut4_with_alm_or_lut6(fixture_text) -> None:

@@ -15,26 +15,41 @@ Radiant's timing report has another layout and is refused ("unsupported report: 
 
 from __future__ import annotations
 
+import dataclasses
 import re
 from collections.abc import Iterator
 
 from robobench.errors import ParseError
 from robobench.parsers.common import CTIME, RecordMaker, iso_date, report_lines, require_complete
 from robobench.records import Record
-from robobench.taxonomy import DIAMOND, ECP5_PACKAGES
+from robobench.taxonomy import DIAMOND, LATTICE_PACKAGES
 
 PAGE = re.compile(r"^\s+Page \d+\s*$")
 DASHES = re.compile(r"^-{5,}\s*$")
-ITEM = re.compile(r"^(?P<indent>\s*)(?P<name>[A-Za-z][^:]*?):\s+(?P<used>\d+)\s+out of\s+(?P<available>\d+)\s+"
+# "Number of PIO sites used: 152 + 4(JTAG) out of 207 (75%)" (MachXO2/3): the total, of which the JTAG pins
+ITEM = re.compile(r"^(?P<indent>\s*)(?P<name>[A-Za-z][^:]*?):\s+(?P<used>\d+)"
+                  r"(?:\s*\+\s*(?P<reserved>\d+)\((?P<reserved_for>[A-Z]+)\))?\s+out of\s+(?P<available>\d+)\s+"
                   r"\(\s*<?\s*\d+\s*%\)")
+YES_NO = re.compile(r"^\s+(?P<name>EFB used)\s*:\s+(?P<value>Yes|No)\s*$")
+# Radiant's "Number of ripple logic: 69 (138 LUT4s)": 69 ripple slices, which are 138 of the LUT4s above.
 CHILD_VALUE = re.compile(r"^(?P<indent>\s+)(?P<name>Number (?:used as|of) [^:]+?):\s+(?P<used>\d+)"
-                         r"(?:\s+\([^)]*\))?\s*$")
+                         r"(?:\s+\((?P<as_used>\d+) (?P<as_unit>LUT4)s\))?\s*$")
 DSP_TABLE = re.compile(r"^\s*Number Of Mapped DSP Components:\s*$")
+# The DSP components Diamond lists are the same hardware as the sites it counts below them: each component names
+# its sites' line as parent (a MULT18X18D takes two MULT9 sites), so the DSPs are counted once.
+DSP_SITES = {**dict.fromkeys(("MULT18X18D", "MULT9X9D"), "Number of Used DSP MULT Sites"),
+             **dict.fromkeys(("ALU54B", "ALU24B"), "Number of Used DSP ALU Sites"),
+             **dict.fromkeys(("PRADD18A", "PRADD9A"), "Number of Used DSP PRADD Sites")}
 DSP_ROW = re.compile(r"^\s+(?P<name>[A-Z][A-Z0-9]+)\s+(?P<used>\d+)\s*$")
 SUMMARY_END = re.compile(r"^\s+Number of [Cc]locks:\s+\d+")
 DIAMOND_VERSION = re.compile(r"Diamond \(64-bit\) (\d+(?:\.\d+)+)")
 RADIANT_VERSION = re.compile(r"Radiant Software \(64-bit\) (\d+(?:\.\d+)+)")
-DIAMOND_TARGET = re.compile(r"^Target Device:\s+(?P<die>LFE5U\w*-\d+F)(?P<package>[A-Z]+\d+)\s*$")
+DIAMOND_TARGET = re.compile(r"^Target Device:\s+(?P<die>LFE5U\w*-\d+F|LCMXO(?:2|3LF|3L|3D)-\d+(?:HC|HE|ZE|C|E)?)"
+                            r"(?P<package>[A-Z]+\d+)\s*$")
+# The family's own block RAM: "Number of block RAMs" and the par's "EBR" count DP16KD on ECP5, 9-Kbit EBR on
+# MachXO2/3 and 4-Kbit RAM4K on Radiant's iCE40.
+BLOCK_RAM_UNIT = {"MachXO2": "EBR9K", "MachXO3": "EBR9K", "iCE40": "RAM4K"}
+BLOCK_RAM_NAMES = ("Number of block RAMs", "EBR")
 FIELD = re.compile(r"^(?P<key>Device|Package|Performance|Device,speed|Target Performance|Mapped on):\s+"
                    r"(?P<value>\S.*?)\s*$")
 GRADE = re.compile(r"-oc\s+(Commercial|Industrial|Automotive)")
@@ -74,11 +89,17 @@ def _fields(lines: list[str]) -> dict[str, str]:
     return found
 
 
-def _ecp5_part(die: str, package: str | None, speed: str | None, grade: str | None) -> str:
-    code = ECP5_PACKAGES.get(package or "")
+def _lattice_part(die: str, package: str | None, speed: str | None, grade: str | None) -> str:
+    """LFE5U-85F-6BG381C, LCMXO2-4000HC-4BG256C: the part number from Diamond's die, package, speed and grade."""
+    code = LATTICE_PACKAGES.get(package or "")
     if code is None:
         return f"{die}{package or ''}"
     return f"{die}-{speed or ''}{code}{grade or ''}"
+
+
+def _unit(name: str | None, family: str | None) -> str | None:
+    """The unit of a count where it depends on the family (block RAM), else None (the taxonomy's)."""
+    return BLOCK_RAM_UNIT.get(family or "") if name in BLOCK_RAM_NAMES else None
 
 
 def _version(text: str) -> tuple[str, str | None]:
@@ -98,7 +119,7 @@ def _map_device(lines: list[str], text: str, tool: str) -> str | None:
         target = DIAMOND_TARGET.match(line.strip())
         if target:
             grade = GRADE.search(" ".join(lines[:20]))
-            return _ecp5_part(target.group("die"), target.group("package"),
+            return _lattice_part(target.group("die"), target.group("package"),
                               fields.get("Target Performance"), grade.group(1)[0] if grade else None)
     return None
 
@@ -131,18 +152,35 @@ def parse_map_report(text: str, path: str) -> list[Record]:
             elif DASHES.match(line.strip()):
                 dsp_rules = dsp_rules + 1 if dsp_rules < 2 else 0
             continue
+        yes_no = YES_NO.match(line)
+        if yes_no:
+            records.append(maker.count(yes_no.group("name"), float(yes_no.group("value") == "Yes"), 1.0))
+            continue
         item = ITEM.match(line) or CHILD_VALUE.match(line)
         if not item:
             continue
         indent, name = len(item.group("indent")), " ".join(item.group("name").split())
-        available = float(item.group("available")) if "available" in item.groupdict() else None
-        if parent is None or indent <= parent[0]:
+        groups = item.groupdict()
+        available = float(groups["available"]) if "available" in groups else None
+        used, unit = float(item.group("used")), _unit(name, maker.family)
+        if groups.get("as_used") and parent is not None:
+            records.append(maker.count(name, used, parent=parent[1]))
+            records.append(maker.count(f"{name} ({groups['as_unit']}s)", float(groups["as_used"]), parent=parent[1]))
+        elif groups.get("reserved"):  # Diamond's percentage counts the reserved pins: so does the total
+            reserved = float(groups["reserved"])
+            records.append(maker.count(name, used + reserved, available))
+            records.append(maker.count(f"{name} ({groups['reserved_for']})", reserved, parent=name))
             parent = (indent, name)
-            records.append(maker.count(name, float(item.group("used")), available))
+        elif parent is None or indent <= parent[0]:
+            parent = (indent, name)
+            records.append(maker.count(name, used, available, unit=unit))
         else:
-            records.append(maker.count(name, float(item.group("used")), available, parent=parent[1]))
+            records.append(maker.count(name, used, available, parent=parent[1], unit=unit))
     else:
         raise ParseError(path, len(lines), "the end of the Design Summary ('Number of clocks')", "end of file")
+    sites = {r.native_name for r in records}
+    records = [dataclasses.replace(r, parent=DSP_SITES[r.native_name])
+               if r.native_name in DSP_SITES and DSP_SITES[r.native_name] in sites else r for r in records]
     if not any(r.native_name == "Number of LUT4s" for r in records):
         raise ParseError(path, body[start][0], "'Number of LUT4s: N out of M' in the Design Summary", "none")
     return records
@@ -177,7 +215,7 @@ def parse_par_report(text: str, path: str) -> list[Record]:
     fields = _fields(lines[:120])
     die, package, speed = fields.get("Device"), fields.get("Package"), fields.get("Performance")
     if tool == "diamond" and die:
-        device = _ecp5_part(die, package, speed, None)
+        device = _lattice_part(die, package, speed, None)
     else:
         device = f"{die}-{package}" if die and package else die
     title = next((i for i, line in enumerate(lines) if line.startswith("Lattice Place and Route Report")), None)
@@ -191,7 +229,7 @@ def parse_par_report(text: str, path: str) -> list[Record]:
     for index, match in _par_lines(lines, start + 1, path):
         used, available = float(match.group("used")), float(match.group("available"))
         name, indent = match.group("name"), len(match.group("indent"))
-        unit = "RAM4K" if name == "EBR" and maker.family == "iCE40" else None
+        unit = _unit(name, maker.family)
         if match.group("kind") == "bonded":
             if top is None or name is not None:
                 raise ParseError(path, index + 1, "a 'bonded' line under a PIO line", repr(lines[index].strip()))
@@ -223,7 +261,7 @@ def parse_trace_report(text: str, path: str) -> list[Record]:
     fields = _fields(lines)
     die_speed = fields.get("Device,speed", "")
     die, _, speed = die_speed.partition(",")
-    device = _ecp5_part(die, fields.get("Package"), speed if speed.isdigit() else None, None) if die else None
+    device = _lattice_part(die, fields.get("Package"), speed if speed.isdigit() else None, None) if die else None
     date = iso_date(lines[setup + 1]) if setup + 1 < len(lines) else None
     maker = RecordMaker(path, tool, version, device, DIAMOND, date)
     section = lines[setup:hold]
