@@ -116,7 +116,8 @@ HEADLINES: dict[str, dict] = {
     "quartus/quartusII13.0sp1_cycloneII_ep2c35_de2.flow.rpt": dict(
         device="EP2C35F672C6", version="13.0.1", counts={"Total logic elements": (98, 33216), "Total pins": (61, 475)}),
     "quartus/quartusII13.0sp1_cycloneII_ep2c35_de2.fit.rpt": dict(  # holds a Latin-1 byte
-        device="EP2C35F672C6", version="13.0.1", counts={"Total logic elements": (98, 33216), "Total pins": (61, 475)}),
+        device="EP2C35F672C6", version="13.0.1", counts={"Total logic elements": (98, 33216), "Total pins": (61, 475),
+                                                         "M4Ks": (0, 105)}),  # from its Resource Usage Summary
     "yosys/yosys0.70_synth_ecp5_lfe5u85f_fpga-robotics-2cam_yosys.log": dict(  # two blocks, count-first layout
         device=None, family="ECP5", version="0.70", counts={
             "LUT4": (1546, None), "CCU2C": (449, None), "TRELLIS_FF": (959, None), "DP16KD": (60, None),
@@ -300,6 +301,13 @@ def test_radiant_ripple_slices_are_not_lut4s(fixture_text) -> None:
     assert lut4.pop("Number of LUT4s") == 1313 == sum(lut4.values())
     ripple = next(r for r in records if r.native_name == "Number of ripple logic")
     assert (ripple.used, ripple.unit, ripple.parent) == (69, "ripple slice", "Number of LUT4s")
+
+
+def test_quartus_standard_and_pro_versions_are_read_in_full(fixture_text) -> None:
+    text, path = fixture_text("quartus/quartus18.1.1_cyclone10lp_10cl025_cyc1000.fit.summary")
+    for printed in ("22.1std.2 Build 922 07/20/2023 SC Lite Edition", "21.4.0 Build 67 12/06/2021 SC Pro Edition"):
+        edited = text.replace("18.1.1 Build 646 04/11/2019 SJ Lite Edition", printed)
+        assert edited != text and {r.tool_version for r in parse_text(edited, path)} == {printed.split()[0]}
 
 
 def test_units_never_mix_lut4_with_alm_or_lut6(fixture_text) -> None:

@@ -118,5 +118,65 @@ def test_quartus_fmax_comes_from_the_hottest_slow_corner_by_number() -> None:
 
 
 def test_quartus_fmax_table_cut_short_is_an_error() -> None:
-    with pytest.raises(ParseError, match="end of the Fmax table"):
+    with pytest.raises(ParseError, match="the end of the table 'Slow 1200mV 85C Model Fmax Summary'"):
         quartus.parse_timing_report(QUARTUS_STA[: QUARTUS_STA.index("; 121.5")], "x.sta.rpt")
+
+
+# A Standard-edition report in the layout of real .sta.rpt files (Quartus 18.1 and 21.1 reports in public
+# repositories): the summary names part, family and version; the Clocks table gives each clock's frequency, a PLL's
+# output among them as a generated clock; the corner's setup summary says which clock met it.
+QUARTUS_STA_PLL = """\
+Timing Analyzer report for top
+Thu Jul 20 10:00:00 2023
+Quartus Prime Version 22.1std.2 Build 922 07/20/2023 SC Lite Edition
+
+
++---------------------------------------------------------------------------------+
+; Timing Analyzer Summary                                                         ;
++-----------------------+---------------------------------------------------------+
+; Quartus Prime Version ; Version 22.1std.2 Build 922 07/20/2023 SC Lite Edition  ;
+; Timing Analyzer       ; Legacy Timing Analyzer                                  ;
+; Revision Name         ; top                                                     ;
+; Device Family         ; Cyclone 10 LP                                           ;
+; Device Name           ; 10CL025YU256C8G                                         ;
+; Timing Models         ; Final                                                   ;
++-----------------------+---------------------------------------------------------+
+
+
++----------------------------------------------------------------------------------------------+
+; Clocks                                                                                       ;
++------------------------------------------+-----------+--------+------------+-------+--------+
+; Clock Name                               ; Type      ; Period ; Frequency  ; Rise  ; Fall   ;
++------------------------------------------+-----------+--------+------------+-------+--------+
+; clk12                                    ; Base      ; 83.333 ; 12.0 MHz   ; 0.000 ; 41.666 ;
+; pll|altpll_component|auto_generated|pll1|clk[0] ; Generated ; 10.000 ; 100.0 MHz  ; 0.000 ; 5.000  ;
++------------------------------------------+-----------+--------+------------+-------+--------+
+
+
++--------------------------------------------------------------------------------------+
+; Slow 1200mV 85C Model Fmax Summary                                                   ;
++------------+-----------------+-------------------------------------------------+------+
+; Fmax       ; Restricted Fmax ; Clock Name                                      ; Note ;
++------------+-----------------+-------------------------------------------------+------+
+; 95.2 MHz   ; 95.2 MHz        ; pll|altpll_component|auto_generated|pll1|clk[0] ;      ;
+; 201.5 MHz  ; 201.5 MHz       ; clk12                                           ;      ;
++------------+-----------------+-------------------------------------------------+------+
+
+
++---------------------------------------------------------------------------+
+; Slow 1200mV 85C Model Setup Summary                                       ;
++-------------------------------------------------+--------+----------------+
+; Clock                                           ; Slack  ; End Point TNS  ;
++-------------------------------------------------+--------+----------------+
+; pll|altpll_component|auto_generated|pll1|clk[0] ; -0.504 ; -3.012         ;
+; clk12                                           ; 78.370 ; 0.000          ;
++-------------------------------------------------+--------+----------------+
+"""
+
+
+def test_quartus_fmax_of_a_pll_output_with_its_constraint_and_setup_verdict() -> None:
+    records = {r.clock: r for r in parse_text(QUARTUS_STA_PLL, "top.sta.rpt")}
+    pll = records["pll|altpll_component|auto_generated|pll1|clk[0]"]
+    assert (pll.fmax_mhz, pll.constraint_mhz, pll.met) == (95.2, 100.0, False)  # slack -0.504 ns
+    assert (records["clk12"].fmax_mhz, records["clk12"].constraint_mhz, records["clk12"].met) == (201.5, 12.0, True)
+    assert (pll.device, pll.family, pll.tool_version) == ("10CL025YU256C8G", "Cyclone 10 LP", "22.1std.2")

@@ -23,7 +23,9 @@ from robobench.taxonomy import QUARTUS
 KEY_VALUE = re.compile(r"^(?P<indent>\s*)(?P<key>[A-Za-z][^:;]*?)\s+:\s+(?P<value>.*?)\s*$")
 TABLE_ROW = re.compile(r"^;(?P<indent>\s*)(?P<key>[^;]*?)\s*;\s*(?P<value>[^;]*?)\s*;\s*$")
 USED_OF = re.compile(r"^(?P<used>[\d,]+)\s*/\s*(?P<available>[\d,]+)\s*\(\s*<?\s*\d+\s*%\s*\)$")
-VERSION = re.compile(r"^(?P<version>\d+\.\d+(?:\.\d+)?)\s+Build\b")
+# "18.1.1 Build 646", "22.1std.2 Build 922", "21.4.0 Build 67" (Pro): the version in full, edition letters too
+VERSION = re.compile(r"^(?P<version>\d+\.\d+(?:\.\d+)?(?:std|pro)?(?:\.\d+)?)\s+Build\b")
+VERSION_IN_TITLE = re.compile(r"Version (?P<version>\d+\.\d+(?:\.\d+)?(?:std|pro)?(?:\.\d+)?) Build\b")
 SUMMARY_TITLES = ("; Fitter Summary", "; Flow Summary")
 FMAX_TITLE = re.compile(r"^; (?P<corner>(?P<model>Slow|Fast)\b.*?(?:(?P<temperature>-?\d+)C)?) Model Fmax Summary\s*;")
 FMAX_ROW = re.compile(r"^; (?P<fmax>\d+(?:\.\d+)?) MHz\s*; (?P<restricted>\d+(?:\.\d+)?) MHz\s*; (?P<clock>[^;]+?)\s*;")
@@ -85,39 +87,106 @@ def parse_fit_summary(text: str, path: str) -> list[Record]:
             records.append(maker.count(key, used, available))
         else:
             records.append(maker.count(key, used, available, parent=top[1]))
+    records += _ram_blocks(lines, path, maker, records)
     if not any(r.resource == "logic" and r.parent is None for r in records):
         raise ParseError(path, 1, "a logic count ('Total logic elements' or 'Logic utilization')", "none")
     return records
 
 
-def _fmax_rows(lines: list[str], title: int, path: str) -> list[tuple[str, float]]:
-    """(clock, restricted Fmax) rows of the table under a title line, up to the first non-table line."""
+RAM_BLOCK_ROWS = ("M4Ks", "M9Ks", "M10K blocks", "M20K blocks", "M144Ks")
+
+
+def _ram_blocks(lines: list[str], path: str, maker: RecordMaker, summary: list[Record]) -> list[Record]:
+    """The block RAMs in blocks, from a ``.fit.rpt``'s Fitter Resource Usage Summary: the fitter summary counts
+    Cyclone IV and 10 LP memory only in bits. Where the summary counts "Total RAM Blocks" too (Cyclone V) they
+    are the same blocks, and name it as parent."""
+    at = _titled(lines, "Fitter Resource Usage Summary")
+    if at is None:
+        return []
+    total = next((r.native_name for r in summary if r.native_name == "Total RAM Blocks"), None)
+    found = []
+    for number_line, cells in _table(lines, at, path):
+        if len(cells) >= 2 and cells[0] in RAM_BLOCK_ROWS and (used_of := USED_OF.match(cells[1])):
+            found.append(maker.count(cells[0], number(used_of.group("used"), path, number_line, "a count"),
+                                     number(used_of.group("available"), path, number_line, "a count"), parent=total))
+    return found
+
+
+def _table(lines: list[str], title: int, path: str) -> list[tuple[int, list[str]]]:
+    """(line number, cells) of the rows of the ``; ... ;`` table under a title line, its header row included, up
+    to the first line that is no part of a table."""
     rows = []
     for index in range(title + 1, len(lines)):
         line = lines[index]
         if not line.startswith(("+", ";")):
             return rows
-        row = FMAX_ROW.match(line)
-        if row:
-            rows.append((row.group("clock"), float(row.group("restricted"))))
-        elif line.startswith(";") and "Clock Name" not in line:
-            raise ParseError(path, index + 1, "'; X MHz ; Y MHz ; clock ;'", repr(line[:40]))
-    raise ParseError(path, len(lines), "the end of the Fmax table", "end of file")
+        if line.startswith(";"):
+            rows.append((index + 1, [cell.strip() for cell in line.strip().strip(";").split(";")]))
+    if lines and lines[-1].startswith("+") and len(rows) > 1:  # closed by its rule at the end of the file
+        return rows
+    raise ParseError(path, len(lines), f"the end of the table {lines[title].strip(' ;')!r}", "end of file")
+
+
+def _titled(lines: list[str], title: str) -> int | None:
+    return next((i for i, line in enumerate(lines) if line.startswith(";") and line.strip(" ;") == title), None)
+
+
+def _columns(lines: list[str], title: str, path: str) -> list[dict[str, str]]:
+    """The rows of a titled table as {column: cell}; none when the report has no such table."""
+    at = _titled(lines, title)
+    if at is None:
+        return []
+    (_, header), *rows = _table(lines, at, path) or [(at + 1, [])]
+    return [dict(zip(header, cells, strict=False)) for _, cells in rows]
+
+
+def _mhz(text: str | None) -> float | None:
+    found = re.match(r"^(\d+(?:\.\d+)?) MHz$", text or "")
+    return float(found.group(1)) if found else None
 
 
 def parse_timing_report(text: str, path: str) -> list[Record]:
-    """Fmax per clock from the ``.sta.rpt``'s slow corner with the highest temperature (read as a number)."""
+    """Fmax per clock from the ``.sta.rpt``'s slow corner with the highest temperature (read as a number); its
+    constraint is the clock's frequency in the Clocks table (PLL outputs are generated clocks there) and it is met
+    when the same corner's setup slack is not negative."""
     require_complete(text, path)
     lines = report_lines(text)
     corners = []
     for index, line in enumerate(lines):
         title = FMAX_TITLE.match(line)
         if title and title.group("model") == "Slow":
+            rows = []
+            for number_line, cells in _table(lines, index, path)[1:]:
+                row = FMAX_ROW.match(lines[number_line - 1])
+                if not row:
+                    raise ParseError(path, number_line, "'; X MHz ; Y MHz ; clock ;'", repr(";".join(cells)[:40]))
+                rows.append((row.group("clock"), float(row.group("restricted"))))
             temperature = int(title.group("temperature")) if title.group("temperature") else None
-            corners.append((temperature, title.group("corner"), _fmax_rows(lines, index, path)))
+            corners.append((temperature, title.group("corner"), rows))
     if not corners:
         raise ParseError(path, 1, "a 'Slow ... Model Fmax Summary' table", "none")
-    version = next((m for m in (re.search(r"Version (\d+\.\d+(?:\.\d+)?)", line) for line in lines[:5]) if m), None)
+    summary = {cells[0]: cells[1] for _, cells in _summary_rows(lines, path)}
+    printed = next((value for key, value in summary.items() if key.endswith("Version")), "")  # Quartus II 64-Bit ...
+    version = VERSION.match(printed.removeprefix("Version ").strip())
+    if version is None:  # before the summary table had it, the report's third line: "Quartus ... Version 13.0.1"
+        version = next((m for m in (VERSION_IN_TITLE.search(line) for line in lines[:5]) if m), None)
     _, corner, rows = max(corners, key=lambda c: -1000 if c[0] is None else c[0])
-    maker = RecordMaker(path, "quartus", version.group(1) if version else None, None, QUARTUS)
-    return [maker.fmax(f"{corner}: {clock}", clock, fmax, None, None) for clock, fmax in rows]
+    frequencies = {row.get("Clock Name"): _mhz(row.get("Frequency")) for row in _columns(lines, "Clocks", path)}
+    slacks = {row.get("Clock"): row.get("Slack") for row in _columns(lines, f"{corner} Model Setup Summary", path)}
+    maker = RecordMaker(path, "quartus", version.group("version") if version else None, summary.get("Device Name"),
+                        QUARTUS, family=summary.get("Device Family"))
+    records = []
+    for clock, fmax in rows:
+        slack = slacks.get(clock)
+        met = float(slack) >= 0 if slack and re.match(r"^-?\d+(?:\.\d+)?$", slack) else None
+        records.append(maker.fmax(f"{corner}: {clock}", clock, fmax, frequencies.get(clock), met))
+    return records
+
+
+TIMING_SUMMARY_TITLES = ("Timing Analyzer Summary", "TimeQuest Timing Analyzer Summary")
+
+
+def _summary_rows(lines: list[str], path: str) -> list[tuple[int, list[str]]]:
+    """The ``; key ; value ;`` rows of the report's Timing Analyzer Summary (device, family, version)."""
+    at = next((i for title in TIMING_SUMMARY_TITLES if (i := _titled(lines, title)) is not None), None)
+    return [(n, cells) for n, cells in (_table(lines, at, path) if at is not None else []) if len(cells) >= 2]
