@@ -24,7 +24,7 @@ import json
 import os
 import sys
 import warnings
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from importlib import metadata
 from pathlib import Path
 
@@ -328,10 +328,18 @@ def use_libraries(roots: Sequence[Path] | None) -> None:
     os.environ["FUSESOC_CORES"] = os.pathsep.join([*(str(root.resolve()) for root in roots), *existing])
 
 
-def _print_report_note(message, category, *_args, **_kwargs) -> None:  # warnings.showwarning's signature
-    """A report's note outside `parse` (a run reading its builds) as one line, not Python's warning format."""
-    print(f"note: {message}" if issubclass(category, ReportNote) else warnings.formatwarning(
-        message, category, *_args[:2]).rstrip(), file=sys.stderr)
+def _report_note_printer(seen: set[str]) -> Callable[..., None]:
+    """warnings.showwarning for a command: a report's note outside `parse` (a run reading its builds) as one line,
+    each once (every build of a board says the same of its part: "path: " aside, the first is enough)."""
+    def show(message, category, *args, **_kwargs) -> None:
+        if not issubclass(category, ReportNote):
+            print(warnings.formatwarning(message, category, *args[:2]).rstrip(), file=sys.stderr)
+            return
+        said = str(message).split(": ", 1)[-1]
+        if said not in seen:
+            seen.add(said)
+            print(f"note: {message}", file=sys.stderr)
+    return show
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -339,7 +347,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         use_libraries(getattr(args, "cores_root", None))
         with warnings.catch_warnings():  # restores the caller's warning display on return
-            warnings.showwarning = _print_report_note
+            warnings.showwarning = _report_note_printer(set())
             return args.func(args)
     except RobobenchError as error:
         print(f"robobench: {error}", file=sys.stderr)

@@ -9,9 +9,11 @@ yosys cells and nextpnr BELs, ``DIAMOND``, ``VIVADO``, ``QUARTUS``). To rate a n
 ``DIES`` (capacities by (class, unit), from the vendor's family data sheet) and its user I/O per package to
 ``PACKAGE_IO``; :func:`device_key` splits a part name into (die, package).
 
-Percentages use the rated capacity of the part as sold, not what a tool reports: nextpnr places an
-iCE40HX4K on the 8K die and reports 7680 logic cells, while the HX4K is sold as 3520. A resource the table
-does not rate keeps the tool's own available count (``capacity_source == "tool"``).
+A capacity a report prints for its own part is the report's (``capacity_source == "tool"``); the rated table
+fills only what it leaves out, and a disagreement between the two is a note (``robobench.parsers.common``). A
+report that names no part (nextpnr, yosys), given the part it was built for, counts against the part as sold:
+nextpnr places an iCE40HX4K on the 8K die and reports 7680 logic cells, while the HX4K is sold as 3520; the
+note says so.
 """
 
 from __future__ import annotations
@@ -343,13 +345,18 @@ def family_of(part: str | None) -> str | None:
 
 
 def capacity(
-    part: str | None, resource: str, unit: str, used: float, tool_available: float | None
-) -> tuple[float | None, float | None, str | None]:
-    """(available, percent, source) for a count: the rated capacity when known, else the tool's."""
+    part: str | None, resource: str, unit: str, used: float, tool_available: float | None, prefer: str = "tool"
+) -> tuple[float | None, float | None, str | None, int | None]:
+    """(available, percent, source, rated) for a count. ``prefer="tool"``: the capacity the report prints, the
+    rated one only where it prints none; ``prefer="rated"``: the part's rated capacity first (a report that names
+    no part, given the part it was built for: its count is of the die the tool modelled). ``rated`` is the part's
+    rated capacity, so a caller can say when the two disagree."""
     rated = rated_capacity(part, resource, unit)
-    available, source = (rated, "rated") if rated is not None else (tool_available, "tool")
+    order = [("tool", tool_available), ("rated", rated)]
+    source, available = next(((name, value) for name, value in (order if prefer == "tool" else order[::-1])
+                              if value is not None), (None, None))
     if available is None:
-        return (None, None, None)
+        return (None, None, None, rated)
     if available == 0:
-        return (available, None, source)
-    return (available, round(100.0 * used / available, 2), source)
+        return (available, None, source, rated)
+    return (available, round(100.0 * used / available, 2), source, rated)

@@ -15,9 +15,11 @@ from robobench.cores import REPOSITORY
 from robobench.errors import ParseError
 from robobench.parsers.builddir import read_build_directory
 from robobench.parsers.common import ReportNote
-from robobench.parsers.detect import parse_text
+from robobench.parsers.detect import parse_paths, parse_text
 from robobench.toolchain.launcher import NEXTPNR_REPORT, NEXTPNR_ROUTED
 
+# A report's notes (a capacity it prints that the rated part disagrees with) are asserted where they are the point.
+pytestmark = pytest.mark.filterwarnings("ignore::robobench.parsers.common.ReportNote")
 D = "diamond/"
 HEADLINES: dict[str, dict] = {
     D + "diamond3.13_lfe5u85f_sdr_hls_top_impl.mrp": dict(
@@ -65,7 +67,8 @@ HEADLINES: dict[str, dict] = {
             "Number of EBRs": (0, 30), "Number of DSPs": (0, 8)}),
     "radiant/radiant2024.1_ice40up5k_lab7_impl_1.par": dict(
         device="iCE40UP5K-SG48", version="2024.1.0.34.2", counts={
-            "SLICE (est.)": (12, 2640), "LUT": (21, 5280), "REG": (9, 5280), "EBR": (0, 30)}),
+            "SLICE (est.)": (12, 2640), "LUT": (21, 5280), "REG": (9, 5280), "EBR": (0, 30),
+            "PIO bonded": (5, 36)}),  # the report's 36 PIO, not the 39 I/O the part is rated (3 are RGB drivers)
     "vivado/vivado2014.4_xc7a100t_utilization_placed.rpt": dict(
         device="xc7a100t", version="2014.4", counts={
             "Slice LUTs": (925, 63400), "LUT as Logic": (801, 63400), "Slice Registers": (60, 126800),
@@ -308,6 +311,24 @@ def test_quartus_standard_and_pro_versions_are_read_in_full(fixture_text) -> Non
     for printed in ("22.1std.2 Build 922 07/20/2023 SC Lite Edition", "21.4.0 Build 67 12/06/2021 SC Pro Edition"):
         edited = text.replace("18.1.1 Build 646 04/11/2019 SJ Lite Edition", printed)
         assert edited != text and {r.tool_version for r in parse_text(edited, path)} == {printed.split()[0]}
+
+
+def test_a_capacity_the_report_prints_is_kept_and_a_rated_one_that_differs_is_a_note(fixture_text) -> None:
+    text, path = fixture_text("radiant/radiant2024.1_ice40up5k_lab7_impl_1.par")
+    with pytest.warns(ReportNote, match=r"\.par: PIO bonded: the report prints 36 available, the iCE40UP5K-SG48 is "
+                                        r"rated 39: the report's is used"):
+        bonded = next(r for r in parse_text(text, path) if r.native_name == "PIO bonded")
+    assert (bonded.available, bonded.capacity_source) == (36, "tool")
+
+
+def test_a_part_given_to_a_report_that_names_none_counts_against_the_part_as_sold(fixture_text) -> None:
+    """nextpnr runs the Alhambra II's HX4K as the 8K die and prints the die's 7680 cells: the part has 3520."""
+    _, path = fixture_text("nextpnr/nextpnr-ice40-0.11.1_hx8k_pll_counter_report.json")
+    parsed = parse_paths([Path(path)], device="iCE40HX4K-TQ144")
+    cells = next(r for r in parsed.records if r.native_name == "ICESTORM_LC")
+    assert (cells.available, cells.capacity_source) == (3520, "rated")
+    assert f"{path}: ICESTORM_LC: the report prints 7680 available, the iCE40HX4K-TQ144 is rated 3520: the part's " \
+           f"rated is used" in parsed.notes
 
 
 def test_units_never_mix_lut4_with_alm_or_lut6(fixture_text) -> None:

@@ -20,8 +20,8 @@ class ReportNote(UserWarning):
     text; :func:`robobench.parsers.detect.parse_paths` collects them as notes."""
 
 
-def note(path: str, line: int, text: str) -> None:
-    warnings.warn(ReportNote(f"{path}:{line}: {text}"), stacklevel=2)
+def note(path: str, line: int | None, text: str) -> None:
+    warnings.warn(ReportNote(f"{path}:{line}: {text}" if line else f"{path}: {text}"), stacklevel=2)
 
 
 NUMBER = re.compile(r"^\d{1,3}(?:,\d{3})+$|^\d+$|^\d*\.\d+$")
@@ -79,16 +79,21 @@ class RecordMaker:
     """Builds the records of one report: provenance once, capacity and class per line."""
 
     def __init__(self, path: str, tool: str, tool_version: str | None, device: str | None,
-                 table: dict[str, ClassUnit], date: str | None = None, family: str | None = None) -> None:
+                 table: dict[str, ClassUnit], date: str | None = None, family: str | None = None,
+                 part_given: bool = False) -> None:
+        """``part_given``: ``device`` is the part the caller built for, not one the report names (nextpnr's and
+        yosys' reports name none), so its rated capacity comes first (see :func:`taxonomy.capacity`)."""
         self.path, self.tool, self.tool_version, self.device = path, tool, tool_version, device
-        self.table, self.date = table, date
+        self.table, self.date, self.prefer = table, date, "rated" if part_given else "tool"
         self.family = family_of(device) or family
 
     def count(self, native_name: str, used: float, tool_available: float | None = None,
               parent: str | None = None, unit: str | None = None) -> Record:
         resource, default_unit = classify(native_name, self.table)
         unit = unit or default_unit
-        available, percent, source = capacity(self.device, resource, unit, used, tool_available)
+        available, percent, source, rated = capacity(self.device, resource, unit, used, tool_available, self.prefer)
+        _note_disagreement(self.path, native_name, tool_available, rated, self.device,
+                           "the report's" if self.prefer == "tool" else "the part's rated")
         return Record(file=self.path, tool=self.tool, tool_version=self.tool_version, device=self.device,
                       family=self.family, resource=resource, native_name=native_name, unit=unit, used=used,
                       available=available, percent=percent, capacity_source=source, parent=parent,
@@ -102,6 +107,13 @@ class RecordMaker:
                       date=self.date)
 
 
+def _note_disagreement(path: str, native_name: str, printed: float | None, rated: int | None, part: str | None,
+                       used: str) -> None:
+    if printed is not None and rated is not None and printed != rated:
+        note(path, None, f"{native_name}: the report prints {printed:g} available, the {part} is rated {rated}: "
+                      f"{used} is used")
+
+
 def with_device(record: Record, part: str) -> Record:
     """A record of a report that names no part (yosys, nextpnr, icetime), given the part it was built for."""
     if record.device is not None:
@@ -110,6 +122,8 @@ def with_device(record: Record, part: str) -> Record:
     if record.used is None:
         return dataclasses.replace(record, device=part, family=family)
     tool_available = record.available if record.capacity_source == "tool" else None
-    available, percent, source = capacity(part, record.resource, record.unit or "", record.used, tool_available)
+    available, percent, source, rated = capacity(part, record.resource, record.unit or "", record.used,
+                                                 tool_available, prefer="rated")
+    _note_disagreement(record.file, record.native_name, tool_available, rated, part, "the part's rated")
     return dataclasses.replace(record, device=part, family=family, available=available, percent=percent,
                                capacity_source=source)

@@ -8,9 +8,10 @@ returns its records or raises :class:`ParseError` (``unknown report`` when no re
 
 from __future__ import annotations
 
+import contextlib
 import re
 import warnings
-from collections.abc import Callable, Iterable, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -101,7 +102,7 @@ def parse_text(text: str, path: str) -> list[Record]:
 
 
 def parse_file(path: Path) -> list[Record]:
-    """The records of one report; its notes (:class:`ReportNote`) are warnings, see :func:`parse_file_noting`."""
+    """The records of one report; its notes (:class:`ReportNote`) are warnings (:func:`noting` collects them)."""
     try:
         text = read_text(path)
     except FileNotFoundError:
@@ -111,12 +112,13 @@ def parse_file(path: Path) -> list[Record]:
     return parse_text(text, str(path))
 
 
-def parse_file_noting(path: Path, notes: list[str]) -> list[Record]:
-    """:func:`parse_file`, with the report's notes appended to ``notes`` instead of warned."""
+@contextlib.contextmanager
+def noting(notes: list[str]) -> Iterator[None]:
+    """Reports' notes (:class:`ReportNote`) raised inside, appended to ``notes`` instead of warned."""
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always", ReportNote)
         try:
-            return parse_file(path)
+            yield
         finally:
             notes += [str(w.message) for w in caught if issubclass(w.category, ReportNote)]
 
@@ -170,12 +172,14 @@ def parse_paths(paths: Sequence[Path], device: str | None = None) -> Parsed:
                 result.notes.append(f"{directory}: does not fit: {verdict}")
                 continue
             try:
-                found = builddir.read_build_directory(directory)
+                with noting(result.notes):
+                    found = builddir.read_build_directory(directory)
             except RobobenchError as error:
                 result.errors.append(str(error))
                 continue
             if device:
-                found, note = _with_part(found, device, directory)
+                with noting(result.notes):
+                    found, note = _with_part(found, device, directory)
                 if note:
                     result.notes.append(note)
             result.records += found
@@ -183,7 +187,8 @@ def parse_paths(paths: Sequence[Path], device: str | None = None) -> Parsed:
             if walked and path.parent in builds and builddir.handled(path):
                 continue
             try:
-                found = parse_file_noting(path, result.notes)
+                with noting(result.notes):
+                    found = parse_file(path)
             except UnknownReport as error:
                 if walked:
                     passed_over.append(path)
@@ -194,7 +199,8 @@ def parse_paths(paths: Sequence[Path], device: str | None = None) -> Parsed:
                 result.errors.append(str(error))
                 continue
             if device:
-                found, note = _with_part(found, device, path)
+                with noting(result.notes):
+                    found, note = _with_part(found, device, path)
                 if note:
                     result.notes.append(note)
             result.records += found

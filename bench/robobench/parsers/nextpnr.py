@@ -67,7 +67,8 @@ def parse_report_json(
         except (KeyError, TypeError, ValueError):
             raise ParseError(path, 1, f'"used" and "available" counts for {bel}', repr(counts)[:40]) from None
     family = family_from_bels([b[0] for b in bels])
-    maker = RecordMaker(path, tool, tool_version, device, BEL_TABLES.get(family or "", OPEN_FLOW), family=family)
+    maker = RecordMaker(path, tool, tool_version, device, BEL_TABLES.get(family or "", OPEN_FLOW), family=family,
+                        part_given=True)
     records = _utilisation_records(maker, bels)
     fmax = report.get("fmax", {})
     if not isinstance(fmax, dict):
@@ -166,7 +167,7 @@ def packed_slices(netlist: dict, top: dict, path: str, tool: str = "nextpnr-ecp5
         sites.add(site.groups())
     version = VERSION_IN_CREATOR.search(str(netlist.get("creator", "")))
     maker = RecordMaker(path, tool, tool_version or (version.group(1) if version else None), device, OPEN_FLOW,
-                        family="ECP5")
+                        family="ECP5", part_given=True)
     return [maker.count("SLICE", len(sites))]
 
 
@@ -216,7 +217,8 @@ def parse_log(text: str, path: str, tool: str = "nextpnr", tool_version: str | N
         note(path, len(lines), f"cut after its last figure (no {FINISHED!r}): read to the Fmax after routing")
         fmax_lines = [(i, match) for i, match in fmax_lines if i > routed]
     family = family_from_bels([b[0] for b in bels])
-    maker = RecordMaker(path, tool, tool_version, device, BEL_TABLES.get(family or "", OPEN_FLOW), family=family)
+    maker = RecordMaker(path, tool, tool_version, device, BEL_TABLES.get(family or "", OPEN_FLOW), family=family,
+                        part_given=True)
     records = _utilisation_records(maker, bels)
     final = {match.group("net"): match for _, match in fmax_lines}  # after routing overwrites after placement
     for net, match in sorted(final.items()):

@@ -56,7 +56,8 @@ CELL_TABLES = {"Xilinx 7-series": YOSYS_XC7, "Cyclone IV E": YOSYS_INTEL, "Gowin
 def _records(counts: dict[str, float], path: str, version: str | None, device: str | None,
              date: str | None = None) -> list[Record]:
     family = family_from_cells(list(counts))
-    maker = RecordMaker(path, "yosys", version, device, CELL_TABLES.get(family or "", OPEN_FLOW), date, family)
+    maker = RecordMaker(path, "yosys", version, device, CELL_TABLES.get(family or "", OPEN_FLOW), date, family,
+                        part_given=True)
     return [maker.count(cell, count) for cell, count in sorted(counts.items()) if cell not in SKIPPED_CELLS]
 
 
