@@ -163,6 +163,13 @@ DIAMOND: dict[str, ClassUnit] = {
     "PIO (prelim) bonded": ("io", "PIO"),
     "PIO bonded": ("io", "PIO"),
     "EBR": ("bram", "DP16KD"),  # on ECP5; Radiant's iCE40 EBR is a RAM4K (see parsers.lattice)
+    # iCE40 UltraPlus (Radiant): single-port RAM, DSP and the oscillators
+    "Number of SRAMs": ("bram", "SPRAM"),
+    "SRAM": ("bram", "SPRAM"),
+    "Number of High Speed OSCs": ("other", "HFOSC"),
+    "Number of Low Speed OSCs": ("other", "LFOSC"),
+    "HFOSC": ("other", "HFOSC"),
+    "LFOSC": ("other", "LFOSC"),
     "PLL": ("pll", "PLL"),
     "MULT18": ("dsp", "MULT18X18D"),
     "DSP": ("dsp", "MAC16"),
@@ -189,6 +196,24 @@ VIVADO: dict[str, ClassUnit] = {
     "BUFG": ("clock_buffer", "BUFG"),
     "MMCME2_ADV": ("pll", "MMCM"),
     "PLLE2_ADV": ("pll", "PLL"),
+    "F7 Muxes": ("logic", "MUXF7"),
+    "F8 Muxes": ("logic", "MUXF8"),
+    # UltraScale and UltraScale+: CLB names, the 8-bit carry, UltraRAM (a 288-Kbit block of its own) and clocking
+    "F9 Muxes": ("logic", "MUXF9"),
+    "CARRY4": ("carry", "CARRY4"),
+    "CARRY8": ("carry", "CARRY8"),
+    "URAM": ("bram", "URAM288"),
+    "MMCM": ("pll", "MMCM"),
+    "MMCME3_ADV": ("pll", "MMCM"),
+    "MMCME4_ADV": ("pll", "MMCM"),
+    "PLL": ("pll", "PLL"),
+    "PLLE3_ADV": ("pll", "PLL"),
+    "PLLE4_ADV": ("pll", "PLL"),
+    "GLOBAL CLOCK BUFFERs": ("clock_buffer", "BUFG"),
+    "BUFGCE": ("clock_buffer", "BUFG"),
+    "BUFGCE_DIV": ("clock_buffer", "BUFG"),
+    "BUFG_GT": ("clock_buffer", "BUFG_GT"),
+    "BUFG_PS": ("clock_buffer", "BUFG_PS"),
 }
 
 # Quartus fitter and flow summaries.
@@ -210,6 +235,8 @@ QUARTUS: dict[str, ClassUnit] = {
     "Embedded Multiplier 9-bit elements": ("dsp", "9-bit multiplier"),
     "Total DSP Blocks": ("dsp", "DSP block"),
     "Total PLLs": ("pll", "PLL"),
+    "UFM blocks": ("other", "UFM"),  # MAX 10's user flash
+    "ADC blocks": ("other", "ADC"),  # MAX 10's analog-to-digital converters
 }
 
 

@@ -331,6 +331,67 @@ def test_a_part_given_to_a_report_that_names_none_counts_against_the_part_as_sol
            f"rated is used" in parsed.notes
 
 
+# UltraScale+ sections as a real xcvu9p utilization report prints them (quoted in a public README; no whole
+# UltraScale report is among the fixtures), put in place of the 7-series sections of a real 2025.2 report.
+ULTRASCALE_CLB = """\
+1. CLB Logic
+------------
+
++----------------------------+-------+-------+------------+-----------+-------+
+|          Site Type         |  Used | Fixed | Prohibited | Available | Util% |
++----------------------------+-------+-------+------------+-----------+-------+
+| CLB LUTs                   | 21584 |     0 |          0 |   1182240 |  1.83 |
+|   LUT as Logic             | 10636 |     0 |          0 |   1182240 |  0.90 |
+|   LUT as Memory            | 10948 |     0 |          0 |    591840 |  1.85 |
+|     LUT as Distributed RAM | 10948 |     0 |            |           |       |
+|     LUT as Shift Register  |     0 |     0 |            |           |       |
+| CLB Registers              |  9647 |     0 |          0 |   2364480 |  0.41 |
+|   Register as Flip Flop    |  9647 |     0 |          0 |   2364480 |  0.41 |
+|   Register as Latch        |     0 |     0 |          0 |   2364480 |  0.00 |
+| CARRY8                     |     0 |     0 |          0 |    147780 |  0.00 |
+| F7 Muxes                   |     0 |     0 |          0 |    591120 |  0.00 |
+| F8 Muxes                   |     0 |     0 |          0 |    295560 |  0.00 |
+| F9 Muxes                   |     0 |     0 |          0 |    147780 |  0.00 |
++----------------------------+-------+-------+------------+-----------+-------+
+"""
+ULTRASCALE_BLOCKRAM = """\
+3. BLOCKRAM
+-----------
+
++----------------+------+-------+------------+-----------+-------+
+|    Site Type   | Used | Fixed | Prohibited | Available | Util% |
++----------------+------+-------+------------+-----------+-------+
+| Block RAM Tile |    0 |     0 |          0 |      2160 |  0.00 |
+|   RAMB36/FIFO* |    0 |     0 |          0 |      2160 |  0.00 |
+|   RAMB18       |    0 |     0 |          0 |      4320 |  0.00 |
+| URAM           |    0 |     0 |          0 |       960 |  0.00 |
++----------------+------+-------+------------+-----------+-------+
+"""
+
+
+def test_ultrascale_names_have_their_classes(fixture_text) -> None:
+    text, path = fixture_text("vivado/vivado2025.2_xc7a100t_utilization_placed.rpt")
+    start, end = text.index("1. Slice Logic\n---"), text.index("* Warning! LUT value")
+    text = text[:start] + ULTRASCALE_CLB + text[end:]
+    start, end = text.index("3. Memory\n---"), text.index("* Note: Each Block RAM Tile")
+    text = text[:start] + ULTRASCALE_BLOCKRAM + text[end:]
+    records = {r.native_name: r for r in parse_text(text, path)}
+    classes = {name: (r.resource, r.unit, r.used, r.available, r.parent) for name, r in records.items()}
+    assert classes["CLB LUTs"] == ("logic", "LUT6", 21584, 1182240, None)
+    assert classes["LUT as Distributed RAM"] == ("lutram", "LUT6", 10948, None, "LUT as Memory")
+    assert classes["CLB Registers"] == ("ff", "FF", 9647, 2364480, None)
+    assert classes["CARRY8"][:2] == ("carry", "CARRY8") and classes["F9 Muxes"][:2] == ("logic", "MUXF9")
+    assert classes["URAM"] == ("bram", "URAM288", 0, 960, None)  # UltraRAM is not a Block RAM Tile
+    assert classes["RAMB18"][4] == "Block RAM Tile"
+
+
+def test_ice40_ultraplus_blocks_have_their_classes(fixture_text) -> None:
+    text, path = fixture_text("radiant/radiant2024.1_ice40up5k_lab7_impl_1.par")
+    records = {r.native_name: r for r in parse_text(text, path)}
+    assert (records["SRAM"].resource, records["SRAM"].unit, records["SRAM"].available) == ("bram", "SPRAM", 4)
+    assert (records["DSP"].resource, records["HFOSC"].unit) == ("dsp", "HFOSC")
+
+
 def test_units_never_mix_lut4_with_alm_or_lut6(fixture_text) -> None:
     units = set()
     for relative in ("quartus/quartus15.1_cycloneV_5ceba4_de0cv.fit.summary",
