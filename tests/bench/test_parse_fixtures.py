@@ -18,6 +18,7 @@ from robobench.parsers.common import ReportNote
 from robobench.parsers.detect import parse_paths, parse_text
 from robobench.toolchain.launcher import NEXTPNR_REPORT, NEXTPNR_ROUTED
 
+RADIANT_TWR = "radiant/radiant2024.2_ice40up5k_lab3_sj_impl_1.twr"
 # A report's notes (a capacity it prints that the rated part disagrees with) are asserted where they are the point.
 pytestmark = pytest.mark.filterwarnings("ignore::robobench.parsers.common.ReportNote")
 D = "diamond/"
@@ -69,6 +70,11 @@ HEADLINES: dict[str, dict] = {
         device="iCE40UP5K-SG48", version="2024.1.0.34.2", counts={
             "SLICE (est.)": (12, 2640), "LUT": (21, 5280), "REG": (9, 5280), "EBR": (0, 30),
             "PIO bonded": (5, 36)}),  # the report's 36 PIO, not the 39 I/O the part is rated (3 are RGB drivers)
+    # The internal oscillator's clock: Target 24.000 MHz, Actual (all paths) 25.859 MHz; the (MPW) row's 48.095 MHz
+    # is the oscillator pin's minimum pulse width, not a path's Fmax.
+    RADIANT_TWR: dict(
+        device="iCE40UP5K-SG48", family="iCE40", version="2024.2.0.3.0", date="2025-09-15T10:41:44",
+        fmax={'Clock "int_osc"': (25.859, 24.0, True)}),
     "vivado/vivado2014.4_xc7a100t_utilization_placed.rpt": dict(
         device="xc7a100t", version="2014.4", counts={
             "Slice LUTs": (925, 63400), "LUT as Logic": (801, 63400), "Slice Registers": (60, 126800),
@@ -253,10 +259,14 @@ def test_a_log_cut_before_its_routed_figures_is_refused(fixture_text) -> None:
     with pytest.raises(ParseError, match=rf"log:{routed + 5}: expected nextpnr's closing"):
         parse_text("".join(lines[:routed + 5]), path)
 
-def test_radiant_timing_is_refused_in_one_line(fixture_text) -> None:
-    text, path = fixture_text("radiant/radiant2024.1_ice40up5k_lab7_impl_1.twr")
-    with pytest.raises(ParseError, match=r"\.twr:1: expected .*, found unsupported report: Lattice Radiant$"):
-        parse_text(text, path)
+def test_radiant_timing_without_clock_constraints_is_a_report_of_no_clocks(fixture_text) -> None:
+    assert parse_text(*fixture_text("radiant/radiant2024.1_ice40up5k_lab7_impl_1.twr")) == []
+
+
+def test_radiant_timing_cut_before_its_clock_summary_ends_is_refused(fixture_text) -> None:
+    text, path = fixture_text(RADIANT_TWR)
+    with pytest.raises(ParseError, match=r"expected the 'Endpoint slacks' after the Clock Summary, found end of file"):
+        parse_text(text[:text.index("\n2.2  Endpoint slacks") + 1], path)
 
 
 def test_quartus_children_name_their_parent(fixture_text) -> None:

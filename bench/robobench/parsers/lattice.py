@@ -10,7 +10,7 @@
 - ``.twr`` (Diamond TRACE): per ``FREQUENCY NET|PORT`` preference of the setup report, the line
   ``X MHz is the maximum frequency for this preference``: after ``Report:`` the preference is met, after
   ``Warning:`` it is not. A preference wrapped onto the next line is joined.
-Radiant's timing report has another layout and is refused ("unsupported report: Lattice Radiant").
+- Radiant's ``.twr``: the Clock Summary of its setup part (see :func:`parse_radiant_timing`).
 """
 
 from __future__ import annotations
@@ -252,7 +252,7 @@ def parse_trace_report(text: str, path: str) -> list[Record]:
     lines = report_lines(text)
     tool, version = _version(text)
     if tool == "radiant":
-        raise ParseError(path, 1, "a Lattice Diamond TRACE report", "unsupported report: Lattice Radiant")
+        return parse_radiant_timing(text, path)
     setup = next((i for i, line in enumerate(lines) if line.startswith("Lattice TRACE Report - Setup")), None)
     if setup is None:
         raise ParseError(path, 1, "'Lattice TRACE Report - Setup'", "none")
@@ -284,4 +284,45 @@ def parse_trace_report(text: str, path: str) -> list[Record]:
             records.append(maker.fmax(native, preference.group("name"), float(found.group("fmax")), constraint,
                                       found.group("verdict") == "Report"))
             preference = None
+    return records
+
+
+RADIANT_SETUP = re.compile(r"^\d+\s+Setup at ")
+RADIANT_CLOCK = re.compile(r'^\d+\.\d+\.\d+ Clock "(?P<name>[^"]+)"\s*$')
+RADIANT_ROW = re.compile(r"^(?P<first>[^|]*)\|\s*(?P<label>[^|]*?)\s*\|\s*(?P<period>\S+) ns\s*\|\s*"
+                         r"(?P<mhz>\d+(?:\.\d+)?) MHz\s*$")
+
+
+def parse_radiant_timing(text: str, path: str) -> list[Record]:
+    """Fmax per clock from a Radiant ``.twr``: in the setup part's Clock Summary, each ``Clock "name"`` table's
+    "Target" row is the constraint and its "Actual (all paths)" row the Fmax. A row marked (MPW) is the clock
+    pin's minimum pulse width, another check than a path's, so never an Fmax; a clock without an Actual row has
+    no paths; a Clock Summary without clocks is a report of none (a design without clock constraints)."""
+    require_complete(text, path)
+    lines = report_lines(text)
+    _, version = _version(text)
+    fields = _fields(lines[:40])
+    device = f"{fields['Device']}-{fields['Package']}" if "Device" in fields and "Package" in fields else None
+    maker = RecordMaker(path, "radiant", version, device, DIAMOND, iso_date(lines[2]) if len(lines) > 2 else None)
+    setup = next((i for i, line in enumerate(lines) if RADIANT_SETUP.match(line)), None)
+    summary = next((i for i in range(setup or 0, len(lines)) if lines[i].strip().endswith("Clock Summary")), None)
+    if setup is None or summary is None:
+        raise ParseError(path, len(lines), "the setup part's 'Clock Summary'", "end of file")
+    end = next((i for i in range(summary + 1, len(lines)) if lines[i].strip().endswith("Endpoint slacks")), None)
+    if end is None:
+        raise ParseError(path, len(lines), "the 'Endpoint slacks' after the Clock Summary", "end of file")
+    tables: dict[str, dict[str, float]] = {}  # clock -> {row label: MHz}
+    clock: str | None = None
+    for line in lines[summary:end]:
+        named = RADIANT_CLOCK.match(line)
+        if named:
+            clock = named.group("name")
+            tables[clock] = {}
+        elif (row := RADIANT_ROW.match(line)) and clock is not None and "(MPW)" not in row.group("first"):
+            tables[clock][row.group("label")] = float(row.group("mhz"))
+    records = []
+    for name, rows in tables.items():
+        actual, target = rows.get("Actual (all paths)"), rows.get("Target")
+        if actual is not None:
+            records.append(maker.fmax(f'Clock "{name}"', name, actual, target, actual >= target if target else None))
     return records
