@@ -110,6 +110,33 @@ GOWIN: dict[str, ClassUnit] = {
     "DCS": ("clock_buffer", "DCS"),
 }
 
+# GOWIN EDA's place-and-route report (Resource Usage Summary). "Logic" counts LUT4 sites (LUTs, ALUs and ROM16s
+# together); a CLS is a slice of two of them.
+GOWIN_EDA: dict[str, ClassUnit] = {
+    "Logic": ("logic", "LUT4"),
+    "LUT": ("logic", "LUT4"),
+    "ALU": ("carry", "ALU"),
+    "ROM16": ("logic", "ROM16"),
+    "SSRAM(RAM16)": ("lutram", "RAM16"),
+    "Register": ("ff", "FF+IO register"),
+    "Logic Register as FF": ("ff", "FF"),
+    "Logic Register as Latch": ("ff", "latch"),
+    "I/O Register as FF": ("ff", "IO register"),
+    "I/O Register as Latch": ("ff", "IO latch"),
+    "CLS": ("logic", "CLS"),
+    "I/O Port": ("io", "port"),
+    "I/O Buf": ("io", "IOB"),
+    "Input Buf": ("io", "IOB"),
+    "Output Buf": ("io", "IOB"),
+    "Inout Buf": ("io", "IOB"),
+    "BSRAM": ("bram", "BSRAM"),
+    "DSP": ("dsp", "DSP"),
+    "PLL": ("pll", "PLL"),
+    "DCS": ("clock_buffer", "DCS"),
+    "DQCE": ("clock_buffer", "DQCE"),
+    "CLKDIV": ("clock_buffer", "CLKDIV"),
+}
+
 # iCE40 flip-flops come in a dozen flavours (SB_DFF, SB_DFFE, SB_DFFESR, ...), PLLs in five: one rule each.
 OPEN_FLOW_PREFIXES: dict[str, ClassUnit] = {"SB_DFF": ("ff", "FF"), "SB_PLL40": ("pll", "PLL")}
 

@@ -18,6 +18,7 @@ from robobench.parsers.common import ReportNote
 from robobench.parsers.detect import parse_paths, parse_text
 from robobench.toolchain.launcher import NEXTPNR_REPORT, NEXTPNR_ROUTED
 
+GOWIN_PNR = "gowin/gowin1.9.8.07_gw1nr9_tangnano9k_riscv_monitor.rpt.txt"
 RADIANT_TWR = "radiant/radiant2024.2_ice40up5k_lab3_sj_impl_1.twr"
 # A report's notes (a capacity it prints that the rated part disagrees with) are asserted where they are the point.
 pytestmark = pytest.mark.filterwarnings("ignore::robobench.parsers.common.ReportNote")
@@ -186,6 +187,15 @@ HEADLINES: dict[str, dict] = {
             "LUT4": (1287, 20736), "DFF": (490, 15552), "ALU": (532, 15552), "IOB": (27, 384), "IOBUF": (1, 0),
             "MULT9X9": (2, 96), "BSRAM": (0, 46)},
         fmax={"robot.cam_clk": (167.28, 27.0, True), "robot.cam_pclk": (147.427, 27.0, True)}),
+    # GOWIN EDA 1.9.8.07 on a Tang Nano 9K: "Logic 320/8640" is 297 LUT + 23 ALU + 0 ROM16 sites.
+    GOWIN_PNR: dict(
+        device="GW1NR-LV9QN88PC6/I5", family="Gowin", version="1.9.8.07", date="2023-11-20T22:45:04", counts={
+            "Logic": (320, 8640), "LUT": (297, 8640), "ALU": (23, 6480), "Register": (74, 6693),
+            "Logic Register as FF": (73, 6480), "CLS": (179, 4320), "I/O Port": (16, None), "BSRAM": (0, 26),
+            "PLL": (0, 2)}),
+    "gowin/gowin1.9.8.07_gw1nr9_tangnano9k_riscv_monitor_tr_content.html": dict(
+        device="GW1NR-LV9QN88PC6/I5", family="Gowin", version="1.9.8.07", date="2023-11-20T22:45:04",
+        fmax={"clk_27mhz": (83.6, 50.0, True)}),
     "icetime/icetime_hx4k_alhambra2_apio_hardware.rpt": dict(
         device=None, family="iCE40", fmax={"critical path": (85.67, None, None)}),
     "icetime/icetime_up5k_picosoc_hardware.rpt": dict(
@@ -400,6 +410,15 @@ def test_ice40_ultraplus_blocks_have_their_classes(fixture_text) -> None:
     records = {r.native_name: r for r in parse_text(text, path)}
     assert (records["SRAM"].resource, records["SRAM"].unit, records["SRAM"].available) == ("bram", "SPRAM", 4)
     assert (records["DSP"].resource, records["HFOSC"].unit) == ("dsp", "HFOSC")
+
+
+def test_gowin_logic_is_counted_once_in_its_parts(fixture_text) -> None:
+    records = parse_text(*fixture_text(GOWIN_PNR))
+    logic = next(r for r in records if r.native_name == "Logic")
+    parts = {r.native_name: r.used for r in records if r.parent == "Logic"}
+    assert parts == {"LUT": 297, "ALU": 23, "ROM16": 0, "SSRAM(RAM16)": 0}
+    assert logic.used == parts["LUT"] + parts["ALU"] + parts["ROM16"] == 320
+    assert not any("," in r.native_name for r in records)  # the "--LUT,ALU,ROM16" row is not a second total
 
 
 def test_units_never_mix_lut4_with_alm_or_lut6(fixture_text) -> None:

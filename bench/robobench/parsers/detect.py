@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from robobench.errors import ParseError, RobobenchError
-from robobench.parsers import builddir, icetime, lattice, nextpnr, quartus, vivado, yosys
+from robobench.parsers import builddir, gowin, icetime, lattice, nextpnr, quartus, vivado, yosys
 from robobench.parsers.common import ReportNote, with_device
 from robobench.records import Record
 from robobench.taxonomy import device_key, family_of
@@ -61,10 +61,15 @@ READERS = [
            or h.startswith("Fitter report for"), quartus.parse_fit_summary),
     Reader("Quartus timing report", lambda n, h: "Timing Analyzer report for" in h[:200] or
            "TimeQuest Timing Analyzer report for" in h[:200], quartus.parse_timing_report),
+    Reader("GOWIN EDA place-and-route report", lambda n, h: "Gowin Semiconductor Corporation" in h[:200]
+           and gowin.TITLE in h, gowin.parse_pnr_report),
+    Reader("GOWIN EDA timing report", lambda n, h: gowin.TIMING_TITLE in h[:400]
+           and "Gowin Semiconductor Corporation" in h, gowin.parse_timing_report),
     Reader("icetime report", lambda n, h: icetime.TITLE in h[:300], icetime.parse_report),
 ]
-REPORT_SUFFIXES = ".mrp .par .twr .rpt .summary .log _stat.json report.json routed.json"
-REPORT_NAMES = re.compile(r"(\.(mrp|par|twr|rpt|summary|log)|_stat\.json|report\.json|routed\.json)$")
+REPORT_SUFFIXES = ".mrp .par .twr .rpt .rpt.txt .summary .log _stat.json report.json routed.json _tr_content.html"
+REPORT_NAMES = re.compile(r"(\.(mrp|par|twr|rpt|rpt\.txt|summary|log)|_stat\.json|report\.json|routed\.json|"
+                          r"_tr_content\.html)$")
 
 
 def read_text(path: Path) -> str:

@@ -1,0 +1,125 @@
+# SPDX-License-Identifier: MIT
+"""GOWIN EDA's place-and-route report (``impl/pnr/<project>.rpt.txt``): its Resource Usage Summary; and its timing
+report (``impl/pnr/<project>_tr_content.html``): the Max Frequency Summary.
+
+Rows are ``  Name | used/available  P%``, ``| used`` or, for an unused block, ``| 0%``; a breakdown row starts
+with ``--`` and names the row above it as parent. The logic row's breakdown ``320(297 LUT, 23 ALU, 0 ROM16)``
+repeats the total and is read as its three parts. Part, tool version and date come from the PnR Messages.
+"""
+
+from __future__ import annotations
+
+import re
+
+from robobench.errors import ParseError
+from robobench.parsers.common import CTIME, RecordMaker, iso_date, report_lines, require_complete
+from robobench.records import Record
+from robobench.taxonomy import GOWIN_EDA
+
+TITLE = "<Report Title>: PnR Report"
+MESSAGE = re.compile(r"^\s+<(?P<key>[^>]+)>:\s*(?P<value>.*?)\s*$")
+SUMMARY = "3. Resource Usage Summary"
+ROW = re.compile(r"^\s+(?P<child>--)?(?P<name>[^|]+?)\s*\|\s*(?P<value>.+?)\s*$")
+USED_OF = re.compile(r"^(?P<used>\d+)/(?P<available>\d+)\s+\d+%$")
+PARTS = re.compile(r"^(?P<total>\d+)\((?P<parts>[^)]*)\)$")
+PART = re.compile(r"^(?P<used>\d+) (?P<name>\S+)$")
+
+
+def _values(value: str, name: str, path: str, line: int) -> tuple[float, float | None]:
+    """(used, available) of a row's value: ``73/6480  1%``, ``16``, or ``0%`` for a block the design leaves."""
+    if used_of := USED_OF.match(value):
+        return float(used_of.group("used")), float(used_of.group("available"))
+    if value.isdigit():
+        return float(value), None
+    if value == "0%":
+        return 0.0, None
+    raise ParseError(path, line, f"'used/available  N%', a count or '0%' for {name!r}", repr(value[:40]))
+
+
+def parse_pnr_report(text: str, path: str) -> list[Record]:
+    require_complete(text, path)
+    lines = report_lines(text)
+    messages = {m.group("key"): m.group("value") for m in map(MESSAGE.match, lines[:30]) if m}
+    version = re.match(r"^V(\S+)", messages.get("Tool Version") or messages.get("PnR Version") or "")
+    maker = RecordMaker(path, "gowin", version.group(1) if version else None, messages.get("Part Number"),
+                        GOWIN_EDA, iso_date(messages["Created Time"], (CTIME,)) if "Created Time" in messages else None)
+    start = next((i for i, line in enumerate(lines) if line.strip() == SUMMARY), None)
+    if start is None:
+        raise ParseError(path, len(lines), f"the {SUMMARY!r}", "end of file")
+    records: list[Record] = []
+    parent: str | None = None
+    rules = 0
+    for index in range(start + 1, len(lines)):
+        line = lines[index].strip()
+        if line.startswith("==="):
+            return records
+        if line.startswith("---"):
+            rules += 1
+            continue
+        row = ROW.match(lines[index])
+        if rules < 2 or not row or row.group("name") == "Resources":
+            continue
+        name, value = row.group("name"), row.group("value")
+        if parts := PARTS.match(value):  # the logic row's own breakdown: its parts, not the total again
+            for part in (p.strip() for p in parts.group("parts").split(",")):
+                found = PART.match(part)
+                if found is None:
+                    raise ParseError(path, index + 1, "'N NAME' parts of the breakdown", repr(part[:40]))
+                records.append(maker.count(found.group("name"), float(found.group("used")), parent=parent))
+            continue
+        used, available = _values(value, name, path, index + 1)
+        if row.group("child"):
+            records.append(maker.count(name, used, available, parent=parent))
+        else:
+            parent = name
+            records.append(maker.count(name, used, available))
+    raise ParseError(path, len(lines), "the Resource Usage Summary's closing '=====' rule", "end of file")
+
+
+TIMING_TITLE = "<title>Timing Analysis Report</title>"
+CELL = re.compile(r"<t[dh][^>]*>(.*?)(?=<t[dh][ >]|</tr>)", re.S)  # GOWIN leaves some cells unclosed
+FMAX_CELL = re.compile(r"^(?P<mhz>\d+(?:\.\d+)?)\(MHz\)$")
+
+
+def _html_table(text: str, anchor: str, path: str) -> list[list[str]]:
+    """The rows (header first) of the table after ``<a name="anchor">``; none when the report has no such
+    table; the report's line of the anchor in the error when the table is not closed."""
+    at = text.find(f'<a name="{anchor}">')
+    if at < 0:
+        return []
+    end = text.find("</table>", at)
+    if end < 0:
+        raise ParseError(path, text.count("\n", 0, at) + 1, f"the {anchor} table closed by '</table>'",
+                         "end of file")
+    rows = re.findall(r"<tr>(.*?)</tr>", text[at:end], re.S)
+    return [[re.sub(r"</t[dh]>", "", cell).strip() for cell in CELL.findall(row + "</tr>")] for row in rows]
+
+
+def parse_timing_report(text: str, path: str) -> list[Record]:
+    """Fmax per clock from GOWIN EDA's timing report (``impl/pnr/<project>_tr_content.html``): its Max Frequency
+    Summary gives each clock's constraint and actual Fmax (only clocks with timing paths have a row); a clock is
+    met when its setup TNS in the Total Negative Slack Summary is zero."""
+    require_complete(text, path)
+    messages = {row[0]: row[1] for row in _html_table(text, "Message", path) if len(row) >= 2}
+    version = re.match(r"^V(\S+)", messages.get("Version", ""))
+    created = messages.get("Created Time")
+    maker = RecordMaker(path, "gowin", version.group(1) if version else None, messages.get("Part Number"),
+                        GOWIN_EDA, iso_date(created, (CTIME,)) if created else None)
+    fmax = _html_table(text, "Max_Frequency_Report", path)
+    if not fmax:
+        raise ParseError(path, len(report_lines(text)), "a 'Max Frequency Summary' table", "none")
+    header, *rows = fmax
+    if header[:4] != ["NO.", "Clock Name", "Constraint", "Actual Fmax"]:
+        raise ParseError(path, 1, "'NO. | Clock Name | Constraint | Actual Fmax' columns", repr(header[:4]))
+    setup_tns = {row[0]: row[2] for row in _html_table(text, "Total_Negative_Slack_Report", path)[1:]
+                 if len(row) >= 3 and row[1] == "Setup"}
+    records = []
+    for row in rows:
+        clock, constraint, actual = row[1], FMAX_CELL.match(row[2]), FMAX_CELL.match(row[3])
+        if actual is None:
+            raise ParseError(path, 1, f"an 'N(MHz)' Fmax for clock {clock!r}", repr(row[3][:40]))
+        tns = setup_tns.get(clock)
+        met = float(tns) == 0 if tns and re.match(r"^-?\d+(?:\.\d+)?$", tns) else None
+        records.append(maker.fmax(clock, clock, float(actual.group("mhz")),
+                                  float(constraint.group("mhz")) if constraint else None, met))
+    return records
