@@ -243,6 +243,32 @@ VIVADO: dict[str, ClassUnit] = {
     "BUFG_PS": ("clock_buffer", "BUFG_PS"),
 }
 
+# Xilinx ISE map reports (Spartan-6 names; Spartan-3's "4 input LUTs" and "Slice Flip Flops" too).
+ISE: dict[str, ClassUnit] = {
+    "Number of Slice Registers": ("ff", "FF"),
+    "Number used as Flip Flops": ("ff", "FF"),
+    "Number used as Latches": ("ff", "latch"),
+    "Number of Slice Flip Flops": ("ff", "FF"),
+    "Number of Slice LUTs": ("logic", "LUT6"),
+    "Number used as logic": ("logic", "LUT6"),
+    "Number used as Memory": ("lutram", "LUT6"),
+    "Number of 4 input LUTs": ("logic", "LUT4"),
+    "Number of occupied Slices": ("logic", "SLICE"),
+    "Number of MUXCYs used": ("carry", "MUXCY"),
+    "Number of LUT Flip Flop pairs used": ("logic", "LUT-FF pair"),
+    "Number of bonded IOBs": ("io", "IOB"),
+    "Number of RAMB16BWERs": ("bram", "RAMB16"),
+    "Number of RAMB8BWERs": ("bram", "RAMB8"),
+    "Number of RAMB16s": ("bram", "RAMB16"),
+    "Number of BUFG/BUFGMUXs": ("clock_buffer", "BUFG"),
+    "Number of BUFGMUXs": ("clock_buffer", "BUFG"),
+    "Number of DCM/DCM_CLKGENs": ("pll", "DCM"),
+    "Number of DCMs": ("pll", "DCM"),
+    "Number of PLL_ADVs": ("pll", "PLL"),
+    "Number of DSP48A1s": ("dsp", "DSP48A1"),
+    "Number of MULT18X18SIOs": ("dsp", "MULT18X18"),
+}
+
 # Quartus fitter and flow summaries.
 QUARTUS: dict[str, ClassUnit] = {
     "Total logic elements": ("logic", "LE"),
@@ -309,6 +335,9 @@ DIES: dict[str, dict[ClassUnit, int]] = {
     # MachXO2 family data sheet, table 1-1; an EBR is a 9-Kbit block (not the ECP5's 18-Kbit DP16KD).
     "LCMXO2-4000HC": {("logic", "LUT4"): 4320, ("ff", "FF"): 4320, ("logic", "SLICE"): 2160, ("bram", "EBR9K"): 10,
                       ("pll", "PLL"): 2},
+    # Spartan-6 family overview (DS160): the LX9's 5720 LUT6, 11440 flip-flops, 32 RAMB16BWER, 16 DSP48A1.
+    "XC6SLX9": {("logic", "LUT6"): 5720, ("ff", "FF"): 11440, ("logic", "SLICE"): 1430, ("bram", "RAMB16"): 32,
+                ("dsp", "DSP48A1"): 16, ("pll", "PLL"): 2, ("pll", "DCM"): 4},
     "10CL025": {("logic", "LE"): 24624, ("ff", "FF"): 24624, ("bram", "bit"): 608256,
                 ("dsp", "9-bit multiplier"): 132, ("pll", "PLL"): 4},
     "10CL080": {("logic", "LE"): 81264, ("ff", "FF"): 81264, ("bram", "bit"): 2810880, ("bram", "M9K"): 305,
@@ -344,6 +373,7 @@ FAMILY_OF_DIE = [
     (re.compile(r"^XC7A"), "Artix-7"),
     (re.compile(r"^XC7Z"), "Zynq-7000"),
     (re.compile(r"^10CL"), "Cyclone 10 LP"),
+    (re.compile(r"^XC6S"), "Spartan-6"),
     (re.compile(r"^GW"), "Gowin"),
 ]
 PART_PATTERNS = [
@@ -354,6 +384,7 @@ PART_PATTERNS = [
     re.compile(r"^(?P<die>iCE40[A-Z]{2}\d+K)(?:-(?P<package>[A-Z]+\d+))?$", re.I),
     # xc7a100tcsg324-1; Vivado's timing summary drops the "xc" and puts a dash before the package: 7z020-clg484
     re.compile(r"^(?:XC)?(?P<die>7[AKVZ]\d+T?)-?(?P<package>[A-Z]+\d+)?(?:-\d\w*)?$", re.I),
+    re.compile(r"^(?P<die>XC6SLX\d+T?)(?P<package>[A-Z]+\d+)?(?:-\d\w*)?$", re.I),  # xc6slx9tqg144-3
     re.compile(r"^(?P<die>10CL\d{3})[YZ](?P<package>[EFMU]\d+)[CIA]\d+G?$", re.I),
     # GW2AR-LV18QN88C8/I7: die GW2AR-18 (the voltage letters and the grades are not the die's)
     re.compile(r"^(?P<die>GW\d[A-Z]+)-[A-Z]{2}(?P<gowin_size>\d+)(?P<package>[A-Z]+\d+)[A-Z]*\d(?:/I\d)?$", re.I),

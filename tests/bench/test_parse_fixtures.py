@@ -18,6 +18,7 @@ from robobench.parsers.common import ReportNote
 from robobench.parsers.detect import parse_paths, parse_text
 from robobench.toolchain.launcher import NEXTPNR_REPORT, NEXTPNR_ROUTED
 
+ISE_MRP = "ise/ise14.7_xc6slx9_adc_spartan6_top_map.mrp"
 GOWIN_PNR = "gowin/gowin1.9.8.07_gw1nr9_tangnano9k_riscv_monitor.rpt.txt"
 RADIANT_TWR = "radiant/radiant2024.2_ice40up5k_lab3_sj_impl_1.twr"
 # A report's notes (a capacity it prints that the rated part disagrees with) are asserted where they are the point.
@@ -102,6 +103,14 @@ HEADLINES: dict[str, dict] = {
         device="7z020-clg484", family="Zynq-7000", version="2018.2", date="2020-03-08T18:41:04", fmax={
             "clk_out1_video_clock": (220.507, 74.219, True), "clk_out3_video_clock": (162.232, 98.958, True)},
         absent=("sys_clk", "clk_out2_video_clock", "clkfbout_video_clock")),
+    # ISE 14.7 on a Spartan-6 LX9: totals, their breakdowns to three levels, and a name wrapped onto two lines.
+    ISE_MRP: dict(
+        device="xc6slx9tqg144-3", family="Spartan-6", version="14.7", date="2017-12-03T02:23:18", counts={
+            "Number of Slice Registers": (33, 11440), "Number of Slice LUTs": (125, 5720),
+            "Number used as logic": (120, 5720), "Number of occupied Slices": (46, 1430),
+            "Number of MUXCYs used": (40, 2860), "Number of bonded IOBs": (20, 102), "Number of RAMB16BWERs": (0, 32),
+            "Number of BUFG/BUFGMUXs": (1, 16), "Number of DSP48A1s": (0, 16), "Number of PLL_ADVs": (0, 2),
+            "Number of slice register sites lost to control set restrictions": (7, 11440)}),
     "quartus/quartus18.1.1_cyclone10lp_10cl025_cyc1000.fit.summary": dict(
         device="10CL025YU256C8G", version="18.1.1", date="2020-03-01T20:46:08", counts={
             "Total logic elements": (2541, 24624), "Total combinational functions": (2256, 24624),
@@ -419,6 +428,14 @@ def test_gowin_logic_is_counted_once_in_its_parts(fixture_text) -> None:
     assert parts == {"LUT": 297, "ALU": 23, "ROM16": 0, "SSRAM(RAM16)": 0}
     assert logic.used == parts["LUT"] + parts["ALU"] + parts["ROM16"] == 320
     assert not any("," in r.native_name for r in records)  # the "--LUT,ALU,ROM16" row is not a second total
+
+
+def test_ise_breakdowns_name_the_total_they_break_down(fixture_text) -> None:
+    parents = {r.native_name: r.parent for r in parse_text(*fixture_text(ISE_MRP))}
+    assert parents["Number used as logic"] == "Number of Slice LUTs"
+    assert parents["Number using O6 output only"] == "Number used as logic"  # two levels down
+    assert parents["Number with same-slice carry load"] == "Number used exclusively as route-thrus"
+    assert parents["Number of occupied Slices"] is None and parents["Number of bonded IOBs"] is None
 
 
 def test_units_never_mix_lut4_with_alm_or_lut6(fixture_text) -> None:

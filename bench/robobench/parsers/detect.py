@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from robobench.errors import ParseError, RobobenchError
-from robobench.parsers import builddir, gowin, icetime, lattice, nextpnr, quartus, vivado, yosys
+from robobench.parsers import builddir, gowin, icetime, ise, lattice, nextpnr, quartus, vivado, yosys
 from robobench.parsers.common import ReportNote, with_device
 from robobench.records import Record
 from robobench.taxonomy import device_key, family_of
@@ -53,6 +53,7 @@ READERS = [
     Reader("Lattice place-and-route report", lambda n, h: "PAR: Place And Route" in h, lattice.parse_par_report),
     Reader("Lattice timing report", lambda n, h: "Lattice TRACE Report" in h or "Lattice Timing Report" in h,
            lattice.parse_trace_report),
+    Reader("ISE map report", lambda n, h: ise.TITLE in h[:300], ise.parse_map_report),
     Reader("Vivado utilization", lambda n, h: "| Tool Version : Vivado" in h and "Utilization Design Information" in h,
            vivado.parse_utilization),
     Reader("Vivado timing summary", lambda n, h: "Tool Version" in h and "report_timing_summary" in h,
