@@ -374,6 +374,7 @@ FAMILY_OF_DIE = [
     (re.compile(r"^XC7Z"), "Zynq-7000"),
     (re.compile(r"^10CL"), "Cyclone 10 LP"),
     (re.compile(r"^XC6S"), "Spartan-6"),
+    (re.compile(r"^XC3S\d+E$"), "Spartan-3E"),
     (re.compile(r"^GW"), "Gowin"),
 ]
 PART_PATTERNS = [
@@ -384,6 +385,7 @@ PART_PATTERNS = [
     re.compile(r"^(?P<die>iCE40[A-Z]{2}\d+K)(?:-(?P<package>[A-Z]+\d+))?$", re.I),
     # xc7a100tcsg324-1; Vivado's timing summary drops the "xc" and puts a dash before the package: 7z020-clg484
     re.compile(r"^(?:XC)?(?P<die>7[AKVZ]\d+T?)-?(?P<package>[A-Z]+\d+)?(?:-\d\w*)?$", re.I),
+    re.compile(r"^(?P<die>XC3S\d+E)(?P<package>[A-Z]+\d+)?(?:-\d\w*)?$", re.I),  # xc3s1200efg320-4
     re.compile(r"^(?P<die>XC6SLX\d+T?)(?P<package>[A-Z]+\d+)?(?:-\d\w*)?$", re.I),  # xc6slx9tqg144-3
     re.compile(r"^(?P<die>10CL\d{3})[YZ](?P<package>[EFMU]\d+)[CIA]\d+G?$", re.I),
     # GW2AR-LV18QN88C8/I7: die GW2AR-18 (the voltage letters and the grades are not the die's)

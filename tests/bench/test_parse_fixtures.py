@@ -19,6 +19,7 @@ from robobench.parsers.detect import parse_paths, parse_text
 from robobench.toolchain.launcher import NEXTPNR_REPORT, NEXTPNR_ROUTED
 
 ISE_MRP = "ise/ise14.7_xc6slx9_adc_spartan6_top_map.mrp"
+ISE_TWR = "ise/ise14.7_xc3s1200e_ov7670_vga_timing_synch.twr"
 GOWIN_PNR = "gowin/gowin1.9.8.07_gw1nr9_tangnano9k_riscv_monitor.rpt.txt"
 RADIANT_TWR = "radiant/radiant2024.2_ice40up5k_lab3_sj_impl_1.twr"
 # A report's notes (a capacity it prints that the rated part disagrees with) are asserted where they are the point.
@@ -111,6 +112,15 @@ HEADLINES: dict[str, dict] = {
             "Number of MUXCYs used": (40, 2860), "Number of bonded IOBs": (20, 102), "Number of RAMB16BWERs": (0, 32),
             "Number of BUFG/BUFGMUXs": (1, 16), "Number of DSP48A1s": (0, 16), "Number of PLL_ADVs": (0, 2),
             "Number of slice register sites lost to control set restrictions": (7, 11440)}),
+    # TS_clk: PERIOD 10 ns (100 MHz), minimum period 5.060 ns: 1000 / 5.06 = 197.628 MHz, as TRCE's own summary
+    # says; the component switching limit check after it (a pulse-width check) gives none.
+    ISE_TWR: dict(
+        device="xc3s1200efg320-4", family="Spartan-3E", version="14.7", date="2026-03-27T17:11:44",
+        fmax={"TS_clk": (197.628, 100.0, True)}),
+    # No timing constraint: the Data Sheet's clock-to-setup delay of CLK to itself, 1.823 ns, 548.546 MHz.
+    "ise/ise14.7_xc6slx9_adc_spartan6_top.twr": dict(
+        device="xc6slx9tqg144-3", family="Spartan-6", version="14.7", date="2017-12-03T02:23:32",
+        fmax={"Clock to Setup on destination clock CLK": (548.546, None, None)}),
     "quartus/quartus18.1.1_cyclone10lp_10cl025_cyc1000.fit.summary": dict(
         device="10CL025YU256C8G", version="18.1.1", date="2020-03-01T20:46:08", counts={
             "Total logic elements": (2541, 24624), "Total combinational functions": (2256, 24624),
@@ -436,6 +446,14 @@ def test_ise_breakdowns_name_the_total_they_break_down(fixture_text) -> None:
     assert parents["Number using O6 output only"] == "Number used as logic"  # two levels down
     assert parents["Number with same-slice carry load"] == "Number used exclusively as route-thrus"
     assert parents["Number of occupied Slices"] is None and parents["Number of bonded IOBs"] is None
+
+
+def test_ise_timing_met_follows_the_setup_errors_and_a_cut_report_is_refused(fixture_text) -> None:
+    text, path = fixture_text(ISE_TWR)
+    failing = text.replace("0 timing errors detected. (0 setup errors,", "3 timing errors detected. (3 setup errors,")
+    assert failing != text and [r.met for r in parse_text(failing, path)] == [False]
+    with pytest.raises(ParseError, match=r"expected TRCE's closing 'Analysis completed \.\.\.', found end of file"):
+        parse_text(text[:text.index("Analysis completed")], path)
 
 
 def test_units_never_mix_lut4_with_alm_or_lut6(fixture_text) -> None:

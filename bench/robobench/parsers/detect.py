@@ -54,6 +54,8 @@ READERS = [
     Reader("Lattice timing report", lambda n, h: "Lattice TRACE Report" in h or "Lattice Timing Report" in h,
            lattice.parse_trace_report),
     Reader("ISE map report", lambda n, h: ise.TITLE in h[:300], ise.parse_map_report),
+    Reader("ISE timing report", lambda n, h: bool(re.search(r"^Release \d+\.\d+ Trace\b", h[:300], re.M)),
+           ise.parse_trace_report),
     Reader("Vivado utilization", lambda n, h: "| Tool Version : Vivado" in h and "Utilization Design Information" in h,
            vivado.parse_utilization),
     Reader("Vivado timing summary", lambda n, h: "Tool Version" in h and "report_timing_summary" in h,
