@@ -104,8 +104,8 @@ def parse_text(text: str, path: str) -> list[Record]:
     reader = reader_for(Path(path).name, text)
     if reader is None:
         first = next((line.strip() for line in text.splitlines() if line.strip()), "")
-        raise UnknownReport(path, 1, "a known report (yosys, nextpnr, Diamond, Radiant, Vivado, Quartus, icetime)",
-                            f"unknown report starting {first[:40]!r}")
+        raise UnknownReport(path, 1, "a known report (yosys, nextpnr, Diamond, Radiant, Vivado, ISE, Quartus, GOWIN, "
+                                     "icetime)", f"unknown report starting {first[:40]!r}")
     return reader.parse(text, path)
 
 
