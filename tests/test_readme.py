@@ -12,6 +12,7 @@ from __future__ import annotations
 import argparse
 import importlib.util
 import json
+import os
 import re
 import shlex
 import subprocess
@@ -149,6 +150,14 @@ def dry_run_tangnano(_: Path) -> None:
 
 BOARD_REPORTS = ("yosys.log", "yosys_stat.json", "next.log", "nextpnr_report.json")
 APPS = REPOSITORY / "build"
+# The nightly run (ROBOBENCH_SWEEP=1) runs as written the lines that build the one-camera follower's bitstream
+# (minutes of yosys and nextpnr each: the suite's longest tests); the default run checks each with a smaller input,
+# the same command on the LED demo or the app's --setup, while `robobench run` builds the app for every board.
+NIGHTLY = os.environ.get("ROBOBENCH_SWEEP") == "1"
+
+
+def app_bitstream(as_written: Callable[[Path], None], smaller: Callable[[Path], None]) -> Callable[[Path], None]:
+    return as_written if NIGHTLY else smaller
 
 
 COMMANDS: dict[str, Callable[[Path], None]] = {
@@ -169,28 +178,34 @@ COMMANDS: dict[str, Callable[[Path], None]] = {
     ".venv/bin/fusesoc run --target lint fpga-robotics:io:pwm":
         built(".venv/bin/fusesoc run --target lint fpga-robotics:io:pwm",
               REPOSITORY / "build" / "fpga-robotics_io_pwm_1.0.0" / "lint", "Makefile"),
-    ".venv/bin/fusesoc run --target ulx3s fpga-robotics:apps:follower_1cam":
+    ".venv/bin/fusesoc run --target ulx3s fpga-robotics:apps:follower_1cam": app_bitstream(
         built(".venv/bin/fusesoc run --target ulx3s fpga-robotics:apps:follower_1cam",
               APPS / "fpga-robotics_apps_follower_1cam_1.0.0" / "ulx3s", "*.bit", *BOARD_REPORTS),
+        built(".venv/bin/fusesoc run --setup --target ulx3s fpga-robotics:apps:follower_1cam",
+              APPS / "fpga-robotics_apps_follower_1cam_1.0.0" / "ulx3s", "Makefile", "*.eda.yml")),
     ".venv/bin/fusesoc run --target alhambra2 fpga-robotics:apps:self_balancing":
         built(".venv/bin/fusesoc run --target alhambra2 fpga-robotics:apps:self_balancing",
               APPS / "fpga-robotics_apps_self_balancing_1.0.0" / "alhambra2", "*.bin", *BOARD_REPORTS),
     ".venv/bin/fusesoc run --setup --target nexys4ddr fpga-robotics:apps:tracker_3cam":
         built(".venv/bin/fusesoc run --setup --target nexys4ddr fpga-robotics:apps:tracker_3cam",
               APPS / "fpga-robotics_apps_tracker_3cam_1.0.0" / "nexys4ddr", "*.tcl", "Makefile"),
-    ".venv/bin/robobench program follower_1cam --target ulx3s":
+    ".venv/bin/robobench program follower_1cam --target ulx3s": app_bitstream(
         programs_no_board(".venv/bin/robobench program follower_1cam --target ulx3s", "ULX3S"),
-    ".venv/bin/robobench program follower_1cam --target ulx3s --flash":
+        programs_no_board(".venv/bin/robobench program pwm_leds --target ulx3s", "ULX3S")),
+    ".venv/bin/robobench program follower_1cam --target ulx3s --flash": app_bitstream(
         programs_no_board(".venv/bin/robobench program follower_1cam --target ulx3s --flash", "ULX3S"),
+        programs_no_board(".venv/bin/robobench program pwm_leds --target ulx3s --flash", "ULX3S")),
     ".venv/bin/robobench program self_balancing --target alhambra2":
         programs_no_board(".venv/bin/robobench program self_balancing --target alhambra2", "Alhambra II"),
     ".venv/bin/robobench program follower_1cam --target tangnano20k --dry-run": dry_run_tangnano,
     ".venv/bin/robobench sim follower_2cam --scenes 20": sim_follower,
     ".venv/bin/robobench sim self_balancing --scenes 6": sim_balance,
-    ".venv/bin/fusesoc run --setup --build --target tangnano20k fpga-robotics:apps:follower_1cam":
+    ".venv/bin/fusesoc run --setup --build --target tangnano20k fpga-robotics:apps:follower_1cam": app_bitstream(
         built(".venv/bin/fusesoc run --setup --build --target tangnano20k fpga-robotics:apps:follower_1cam",
               APPS / "fpga-robotics_apps_follower_1cam_1.0.0" / "tangnano20k", "*.fs", "next.log",
               "nextpnr_report.json", "*.routed.json"),
+        built(".venv/bin/fusesoc run --setup --build --target tangnano20k fpga-robotics:demo:pwm_leds",
+              DEMO / "tangnano20k", "*.fs", "next.log", "nextpnr_report.json", "*.routed.json")),
 }
 
 
