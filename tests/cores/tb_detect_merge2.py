@@ -44,11 +44,12 @@ async def result(dut, limit: int) -> tuple[vision.Detection, int]:
     for _ in range(limit):
         await RisingEdge(dut.clk)
         await ReadOnly()
-        if dut.result_valid.value:
-            await RisingEdge(dut.clk)  # timed_out follows result_valid by one edge
-            await ReadOnly()
+        if dut.result_valid.value:  # timed_out belongs to this result, in the same cycle (the header's promise)
             found = vision.Detection(int(dut.count.value), (), int(dut.proximity.value), int(dut.centroid.value))
             timed_out = int(dut.timed_out.value)
+            await RisingEdge(dut.clk)
+            await ReadOnly()
+            assert int(dut.timed_out.value) == timed_out, "timed_out holds with the result after result_valid"
             await FallingEdge(dut.clk)
             return found, timed_out
     raise AssertionError(f"no result within {limit} cycles")

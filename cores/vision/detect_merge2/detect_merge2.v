@@ -9,8 +9,8 @@
 //
 // It waits for one result from each camera (left_valid, right_valid, in either order). If one camera has
 // reported and the other has not within TIMEOUT_CYCLES, the missing one counts as an empty frame and
-// timed_out is set with that result (a dead camera must not stop the robot); it clears with the next
-// result that had both.
+// timed_out is high with that result, in the cycle result_valid is (a dead camera must not stop the robot);
+// it holds with the outputs and clears with the next result that had both.
 //
 // Parameters: WIDTH, HEIGHT (of each camera's frame), PROX_T1..T7, CENTER_SHIFT, TIMEOUT_CYCLES.
 // Reset (synchronous): nothing pending, outputs zero.
@@ -42,7 +42,7 @@ module detect_merge2 #(
     output wire [CW-1:0]   count,
     output wire [2:0]      proximity,
     output wire [7:0]      centroid,
-    output reg             timed_out
+    output wire            timed_out
 );
 
     localparam integer TW = $clog2(TIMEOUT_CYCLES + 1);
@@ -53,7 +53,8 @@ module detect_merge2 #(
     reg [8*MBW-1:0] merged;
     reg [CW-1:0]    total;
     reg             start;
-    reg             start_timed_out;
+    reg             start_timed_out;  // the pending result comes from a timeout
+    reg             timed_out_q;      // the last result's flag, held with the outputs
 
     wire [8*BW-1:0] left_now  = left_valid ? left_histogram : left_q;
     wire [8*BW-1:0] right_now = right_valid ? right_histogram : right_q;
@@ -91,7 +92,7 @@ module detect_merge2 #(
             total           <= {CW{1'b0}};
             start           <= 1'b0;
             start_timed_out <= 1'b0;
-            timed_out       <= 1'b0;
+            timed_out_q     <= 1'b0;
         end else begin
             start <= 1'b0;
             if (left_valid) left_q <= left_histogram;
@@ -109,9 +110,11 @@ module detect_merge2 #(
                 have_right <= got_right;
                 waited     <= (got_left || got_right) ? waited + 1'b1 : {TW{1'b0}};
             end
-            if (result_valid) timed_out <= start_timed_out;
+            if (result_valid) timed_out_q <= start_timed_out;
         end
     end
+
+    assign timed_out = result_valid ? start_timed_out : timed_out_q;
 
     detect_decide #(
         .BW(MBW), .CW(CW), .PROX_T1(PROX_T1), .PROX_T2(PROX_T2), .PROX_T3(PROX_T3), .PROX_T4(PROX_T4),
