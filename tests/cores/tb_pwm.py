@@ -104,3 +104,18 @@ async def duty_sampled_per_period(dut) -> None:
         assert window == [1] * high + [0] * (PERIOD - high), (
             f"period {period}: duty {duty_at_start[period]} at its start, output {window}"
         )
+
+
+@cocotb.test()
+async def period_end_marks_each_edge_that_samples_duty(dut) -> None:
+    """period_end is high before edge 1 after reset and every PERIOD edges after, the edges that start a period
+    (when duty is sampled), and low before every other edge."""
+    start_clock(dut)
+    await reset(dut, 0)
+    seen = []
+    for _ in range(3 * PERIOD + 1):  # before edges 1 .. 3*PERIOD+1
+        await ReadOnly()
+        seen.append(int(dut.period_end.value))
+        await RisingEdge(dut.clk)
+        await FallingEdge(dut.clk)
+    assert seen == [1 if k % PERIOD == 0 else 0 for k in range(3 * PERIOD + 1)], seen

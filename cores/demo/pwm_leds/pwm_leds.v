@@ -61,6 +61,7 @@ module pwm_leds #(
             localparam integer OFFSET = i * 512 / LEDS;
             wire [8:0] led_phase  = phase + OFFSET[8:0];
             wire [7:0] brightness = led_phase[8] ? ~led_phase[7:0] : led_phase[7:0];
+            wire       unused_period_end;  // each LED breathes on its own: no period to follow
 
             pwm #(
                 .WIDTH (8),
@@ -68,8 +69,9 @@ module pwm_leds #(
             ) pwm_channel (
                 .clk    (clk),
                 .rst    (rst),
-                .duty   (brightness),
-                .pwm_out(led[i])
+                .duty      (brightness),
+                .pwm_out   (led[i]),
+                .period_end(unused_period_end)
             );
         end
     endgenerate

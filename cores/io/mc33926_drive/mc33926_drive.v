@@ -6,7 +6,8 @@
 // full speed (larger magnitudes saturate there) and 0 is stopped (PWM low). dir is 1 for cmd >= 0
 // ("forward"); which way that turns the wheel is wiring. The MC33926 takes PWM up to 20 kHz, hence PWM_HZ.
 // The command is registered and the pwm core samples its duty once per period, so the output never has
-// a runt pulse; dir follows the command one clock after it changes.
+// a runt pulse. dir changes with the PWM period whose duty has the new sign, never within a period: a
+// reversal cannot drive the rest of a period at the old magnitude the new way.
 //
 // Parameters: CLK_HZ (frequency of clk), PWM_HZ (PWM frequency), WIDTH (bits of the signed command).
 // Reset (synchronous): PWM low, dir 1, duty 0.
@@ -31,18 +32,27 @@ module mc33926_drive #(
 
     wire [MW-1:0] magnitude = cmd[WIDTH-1] ? -{{(MW - WIDTH){1'b1}}, cmd} : {{(MW - WIDTH){1'b0}}, cmd};
     reg  [PWMW-1:0] duty;
+    reg             forward;          // the sign of duty
+    reg             forward_sampled;  // the sign of the duty the modulator sampled for its next period
+    wire            period_end;
 
     always @(posedge clk) begin
         if (rst) begin
-            dir  <= 1'b1;
-            duty <= {PWMW{1'b0}};
+            duty            <= {PWMW{1'b0}};
+            forward         <= 1'b1;
+            forward_sampled <= 1'b1;
+            dir             <= 1'b1;
         end else begin
-            dir  <= !cmd[WIDTH-1];
-            duty <= (magnitude > FULL) ? FULL[PWMW-1:0] : magnitude[PWMW-1:0];
+            duty    <= (magnitude > FULL) ? FULL[PWMW-1:0] : magnitude[PWMW-1:0];
+            forward <= !cmd[WIDTH-1];
+            if (period_end) forward_sampled <= forward;  // with the modulator's sample of duty
+            dir <= forward_sampled;                      // and out with its registered output
         end
     end
 
-    pwm #(.WIDTH(PWMW), .PERIOD(PERIOD)) modulator (.clk(clk), .rst(rst), .duty(duty), .pwm_out(pwm_out));
+    pwm #(.WIDTH(PWMW), .PERIOD(PERIOD)) modulator (
+        .clk(clk), .rst(rst), .duty(duty), .pwm_out(pwm_out), .period_end(period_end)
+    );
 
 endmodule
 

@@ -4,6 +4,9 @@
 // One PWM period is PERIOD clock cycles. In each period the output is high for
 // exactly `duty` cycles (duty >= PERIOD: every cycle, duty == 0: never). `duty` is
 // sampled once per period, at its start, so a change never produces a runt pulse.
+// period_end is high in the cycle whose clock edge samples `duty`; pwm_out shows the
+// sampled duty from the edge after it, so a signal registered on period_end and then
+// once more changes together with the output's period (mc33926_drive's direction).
 //
 // Parameters
 //   WIDTH   bits of the period counter and of `duty`.
@@ -22,7 +25,8 @@ module pwm #(
     input  wire             clk,
     input  wire             rst,
     input  wire [WIDTH-1:0] duty,
-    output reg              pwm_out
+    output reg              pwm_out,
+    output wire             period_end
 );
 
     // A period the counter cannot hold is refused at elaboration (yosys and Verilator both stop).
@@ -38,6 +42,7 @@ module pwm #(
     reg [WIDTH-1:0] duty_sampled;
 
     wire period_start = (count == LAST[WIDTH-1:0]);
+    assign period_end = period_start;
 
     always @(posedge clk) begin
         if (rst) begin
