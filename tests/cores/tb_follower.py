@@ -2,7 +2,8 @@
 """Smoke test of the follower apps' top level (through tests/cores/hdl/follower_bench.v): camera models play
 scenes, a test-side GoPiGo3 SPI decoder reads the wheel and servo commands, and they must do what a robot should:
 ball to the right, the left wheel faster; to the left, the reverse; no ball, both stopped; ball close, backwards;
-the rear camera's ball to the right turns the servo that way."""
+the rear camera's ball to the right turns the servo that way. The LEDs show what the header says (proximity, seen,
+configured, the front color), and the color button steps the front color in the documented order."""
 
 from __future__ import annotations
 
@@ -16,8 +17,11 @@ from spi_monitor import decode_frames
 from models import ov7670
 from models.scenes import _paint_disc
 
-FRONT, REAR, SRC_W, SRC_H, SCALE, SCK_HZ = (param(n) for n in
-                                            ("FRONT", "REAR", "SRC_WIDTH", "SRC_HEIGHT", "SCALE", "SCK_HZ"))
+FRONT, REAR, SRC_W, SRC_H, SCALE, SCK_HZ, BUTTON_HZ = (
+    param(n) for n in ("FRONT", "REAR", "SRC_WIDTH", "SRC_HEIGHT", "SCALE", "SCK_HZ", "BUTTON_HZ"))
+CLOCK_NS = 40  # the bench's 25 MHz system clock
+# The header's color order, as {red, green, blue} codes: red, green, blue, yellow, cyan, magenta, white.
+COLOR_ORDER = [0b100, 0b010, 0b001, 0b110, 0b011, 0b101, 0b111]
 RED, GREEN = (230, 30, 20), (25, 220, 30)  # the default front and rear colors
 
 
@@ -33,7 +37,7 @@ def picture(ball: tuple[float, float, float] | None, rgb: tuple[int, int, int] =
 class Robot:
     def __init__(self, dut) -> None:
         self.dut = dut
-        cocotb.start_soon(Clock(dut.clk, 40, unit="ns").start())
+        cocotb.start_soon(Clock(dut.clk, CLOCK_NS, unit="ns").start())
         self.cameras = [ov7670.Ov7670(*(getattr(dut, f"cam{k}_{pin}") for pin in ("pclk", "play", "length", "busy")),
                                       f"cam{k}.hex", ov7670.RGB444, ov7670.Timing.small(), period_ns=40 + 2 * k)
                         for k in range(FRONT + REAR)]
@@ -49,6 +53,11 @@ class Robot:
             value = frame[3] << 8 | frame[4]
             value = value - (1 << 16) if value >> 15 else value
             self.commands[(frame[1], frame[2])] = value // 2 if frame[1] == 14 else value
+
+    @property
+    def leds(self) -> dict[str, int]:
+        value = int(self.dut.led.value)
+        return {"proximity": value & 7, "seen": value >> 3 & 1, "configured": value >> 4 & 1, "color": value >> 5}
 
     @property
     def wheels(self) -> tuple[int, int]:
@@ -77,9 +86,11 @@ async def follows_the_ball(dut) -> None:
     robot = Robot(dut)
     await robot.show(front_view(None))
     assert robot.wheels == (0, 0), "no ball: stand still"
+    assert (robot.leds["proximity"], robot.leds["seen"], robot.leds["color"]) == (0, 0, 0b100), robot.leds
     await robot.show(front_view((0.85, 0.5, 0.08)))
     left, right = robot.wheels
     assert left > right > 0, f"ball far to the right: turn right going forward, got {robot.wheels}"
+    assert robot.leds["seen"] == 1 and robot.leds["proximity"] > 0, robot.leds
     await robot.show(front_view((0.15, 0.5, 0.08)))
     left, right = robot.wheels
     assert right > left > 0, f"ball far to the left: turn left going forward, got {robot.wheels}"
@@ -101,3 +112,24 @@ async def turret_turns_toward_the_rear_ball(dut) -> None:
     assert turned > 1500, f"rear ball on the right: the servo turns right, got {turned} us"
     await robot.show(front_view(None), picture((0.1, 0.5, 0.1), GREEN), frames=6)
     assert robot.commands[(9, 1)] < turned, "and back toward the left"
+
+
+@cocotb.test()
+async def the_color_button_steps_through_the_colors_in_order(dut) -> None:
+    """Seven presses of btn[0] step red, green, blue, yellow, cyan, magenta, white and back to red (the LEDs 7:5
+    show it); a press is seen once however long it is held."""
+    robot = Robot(dut)
+    for _ in range(300):  # LED 4 once the cameras' registers are written (a few ms of SCCB at 100 kHz)
+        if robot.leds["configured"]:
+            break
+        await Timer(100, unit="us")
+    assert robot.leds["configured"] == 1, "the cameras are configured within 30 ms of power-up"
+    tick_ns = CLOCK_NS * (25_000_000 // BUTTON_HZ)  # the follower's default 25 MHz CLK_HZ, which the bench keeps
+    assert robot.leds["color"] == COLOR_ORDER[0], robot.leds
+    for step in range(1, len(COLOR_ORDER) + 1):
+        dut.btn.value = 1
+        await Timer((3 + step % 3) * tick_ns, unit="ns")  # held for 3 to 5 samples: one press
+        dut.btn.value = 0
+        await Timer(4 * tick_ns, unit="ns")
+        want = COLOR_ORDER[step % len(COLOR_ORDER)]
+        assert robot.leds["color"] == want, f"press {step}: color {robot.leds['color']:03b}, want {want:03b}"

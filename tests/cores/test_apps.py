@@ -17,7 +17,9 @@ APPS = {"follower_1cam": (1, 0), "follower_2cam": (2, 0), "tracker_3cam": (2, 1)
 @pytest.mark.parametrize("app", APPS)
 def test_follower_app(app: str) -> None:
     front, rear = APPS[app]
-    parameters = {"FRONT": front, "REAR": rear, "SRC_WIDTH": 128, "SRC_HEIGHT": 96, "SCALE": 2, "SCK_HZ": 2_000_000}
+    # The buttons sampled every 4 us instead of 10 ms: a press takes microseconds of simulated time.
+    parameters = {"FRONT": front, "REAR": rear, "SRC_WIDTH": 128, "SRC_HEIGHT": 96, "SCALE": 2, "SCK_HZ": 2_000_000,
+                  "BUTTON_HZ": 250_000}
     run_cocotb(f"fpga-robotics:apps:{app}", "follower_bench", "tb_follower", parameters,
                extra_sources=[*hdl_sources("fpga-robotics:board:direct_clock"), BENCH_HDL / "ov7670_player.v",
                               BENCH_HDL / "follower_bench.v"])

@@ -111,6 +111,20 @@ module follower #(
     wire rst = reset_shift[3];
     assign cam_xclk = cam_clk;
 
+    // The color button's order, as documented: red, green, blue, yellow, cyan, magenta, white, then red again
+    // ({red, green, blue} as pixel_pass takes it; a color off the list steps to red).
+    function automatic [2:0] next_color(input [2:0] color);
+        case (color)
+            3'b100:  next_color = 3'b010;
+            3'b010:  next_color = 3'b001;
+            3'b001:  next_color = 3'b110;
+            3'b110:  next_color = 3'b011;
+            3'b011:  next_color = 3'b101;
+            3'b101:  next_color = 3'b111;
+            default: next_color = 3'b100;
+        endcase
+    endfunction
+
     // Buttons: sampled at BUTTON_HZ, a press is a low-to-high step between two samples.
     localparam integer TICK = CLK_HZ / BUTTON_HZ;
     localparam integer TW   = $clog2(TICK + 1);
@@ -132,7 +146,7 @@ module follower #(
             if (tick_count == {TW{1'b0}}) begin
                 btn_now  <= btn_meta;
                 btn_last <= btn_now;
-                if (btn_now[0] && !btn_last[0]) front_color <= (front_color == 3'b111) ? 3'b001 : front_color + 3'd1;
+                if (btn_now[0] && !btn_last[0]) front_color <= next_color(front_color);
                 if (btn_now[1] && !btn_last[1]) filtered <= !filtered;
             end
         end

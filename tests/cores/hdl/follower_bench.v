@@ -13,6 +13,7 @@ module follower_bench #(
     parameter integer SCK_HZ      = 2_000_000,
     parameter integer HOLD_FRAMES = 0,
     parameter integer SEARCH_US   = 0,
+    parameter integer BUTTON_HZ   = 100,
     parameter integer PLAYER_DEPTH = 2 * (SRC_WIDTH + 144) * (SRC_HEIGHT + 30),  // a frame, data-sheet blanking
     localparam integer LW = $clog2(PLAYER_DEPTH + 1)
 ) (
@@ -57,7 +58,8 @@ module follower_bench #(
 
     follower #(
         .FRONT(FRONT), .REAR(REAR), .SRC_WIDTH(SRC_WIDTH), .SRC_HEIGHT(SRC_HEIGHT), .SCALE(SCALE),
-        .SCK_HZ(SCK_HZ), .HOLD_FRAMES(HOLD_FRAMES), .SEARCH_US(SEARCH_US), .POWERUP_CYCLES(100)
+        .SCK_HZ(SCK_HZ), .HOLD_FRAMES(HOLD_FRAMES), .SEARCH_US(SEARCH_US), .POWERUP_CYCLES(100),
+        .BUTTON_HZ(BUTTON_HZ)
     ) robot (
         .clk(clk), .btn(btn), .led(led), .cam_pclk(pclk[NCAM-1:0]), .cam_vsync(vsync[NCAM-1:0]),
         .cam_href(href[NCAM-1:0]), .cam_d(d[8*NCAM-1:0]), .cam_xclk(xclk), .cam_sioc(sioc), .cam_siod(siod),
