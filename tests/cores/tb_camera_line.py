@@ -206,3 +206,46 @@ async def reset_waits_for_vsync(dut) -> None:
     await bench.settle()
     assert np.array_equal(await bench.read_frame(), downscaled(first))
     assert bench.results == []
+
+
+def two_balls() -> np.ndarray:
+    """A grey room with a red ball on the left and a larger green one on the right: the two colors' detections
+    differ in count, proximity and centroid."""
+    image = np.full((SRC_H, SRC_W, 3), 120, dtype=np.uint8)
+    scenes._paint_disc(image, 0.25 * SRC_W, 0.5 * SRC_H, 0.12 * SRC_W, np.array((230, 30, 20), dtype=np.uint8))
+    scenes._paint_disc(image, 0.7 * SRC_W, 0.5 * SRC_H, 0.2 * SRC_W, np.array((25, 220, 30), dtype=np.uint8))
+    return image
+
+
+@cocotb.test()
+async def a_color_change_during_a_frame_applies_from_the_next(dut) -> None:
+    """The color select changed in the middle of a frame (at a few points of it): that frame is detected with
+    the old color, whole, and the next with the new; never a mix of the two."""
+    bench = Bench(dut)
+    await bench.start()
+    image = two_balls()
+    red, green = vision.COLORS["red"], vision.COLORS["green"]
+    detected = {color: vision.detect(vision.passes(vision.to_rgb444(image[::SCALE, ::SCALE]), color))
+                for color in (red, green)}
+    assert detected[red] != detected[green]
+    await bench.set_color(red)
+    started = cocotb.utils.get_sim_time("ns")
+    await bench.camera.frame(image)
+    duration = cocotb.utils.get_sim_time("ns") - started
+    await bench.settle()
+    bench.results.clear()
+    old = red
+    for fraction in (0.3, 0.5, 0.9):
+        new = green if old == red else red
+        playing = cocotb.start_soon(bench.camera.frame(image))
+        await Timer(round(fraction * duration), unit="ns")
+        dut.color.value = new
+        await playing
+        await bench.settle()
+        assert bench.results == [detected[old]], f"changed at {fraction:.0%} of the frame: {bench.results}"
+        bench.results.clear()
+        await bench.camera.frame(image)
+        await bench.settle()
+        assert bench.results == [detected[new]], f"the frame after the change: {bench.results}"
+        bench.results.clear()
+        old = new

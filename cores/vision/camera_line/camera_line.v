@@ -11,8 +11,10 @@
 //
 // Clock domains: capture, detection and the frame buffer's write port run on the camera's pclk; the
 // frame buffer's read port, the color select and the results are in the system domain (sys_clk). The
-// color select is synchronized into pclk with two flip-flops per bit (it changes by hand, rarely: a frame
-// may see the old color); the results cross through pulse_data_sync, as they hold for a whole frame.
+// color select crosses into pclk as one word through pulse_data_sync (sent when it changes: it changes by
+// hand, held far longer than the crossing's 4 pclk edges) and takes effect while VSYNC is high, between two
+// frames, so every frame is detected with one color, the old or the new; the results cross the same way, as
+// they hold for a whole frame.
 //
 // Parameters: FORMAT, SRC_WIDTH, SRC_HEIGHT, SCALE (ov7670_capture); HIGH, LOW, PROX_T1..T7,
 // CENTER_SHIFT (color_detect); PROCESSED_FRAME (0 or 1); PIXELS_PER_WORD (frame_buffer; rd_addr is in its format).
@@ -87,14 +89,23 @@ module camera_line #(
         .rd_clk(sys_clk), .rd_addr(rd_addr), .rd_data(original)
     );
 
-    reg [2:0] color_meta, color_pclk;
+    reg  [2:0] color_sent;  // the select as last sent into pclk
+    wire       color_arrived;
+    wire [2:0] color_word;
+    always @(posedge sys_clk) color_sent <= sys_rst ? 3'd0 : color;
+    pulse_data_sync #(.BITS(3)) color_crossing (
+        .src_clk(sys_clk), .src_rst(sys_rst), .src_valid(!sys_rst && color != color_sent), .src_data(color),
+        .dst_clk(pclk), .dst_rst(pclk_rst), .dst_valid(color_arrived), .dst_data(color_word)
+    );
+
+    reg [2:0] color_next, color_pclk;  // the select received, and the one the current frame uses
     always @(posedge pclk) begin
         if (pclk_rst) begin
-            color_meta <= 3'd0;
+            color_next <= 3'd0;
             color_pclk <= 3'd0;
         end else begin
-            color_meta <= color;
-            color_pclk <= color_meta;
+            if (color_arrived) color_next <= color_word;
+            if (vsync) color_pclk <= color_arrived ? color_word : color_next;
         end
     end
 
