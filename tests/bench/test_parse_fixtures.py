@@ -22,8 +22,6 @@ ISE_MRP = "ise/ise14.7_xc6slx9_adc_spartan6_top_map.mrp"
 ISE_TWR = "ise/ise14.7_xc3s1200e_ov7670_vga_timing_synch.twr"
 GOWIN_PNR = "gowin/gowin1.9.8.07_gw1nr9_tangnano9k_riscv_monitor.rpt.txt"
 RADIANT_TWR = "radiant/radiant2024.2_ice40up5k_lab3_sj_impl_1.twr"
-# A report's notes (a capacity it prints that the rated part disagrees with) are asserted where they are the point.
-pytestmark = pytest.mark.filterwarnings("ignore::robobench.parsers.common.ReportNote")
 D = "diamond/"
 HEADLINES: dict[str, dict] = {
     D + "diamond3.13_lfe5u85f_sdr_hls_top_impl.mrp": dict(

@@ -15,8 +15,6 @@ from test_parse_fixtures import HEADLINES
 from robobench.errors import ParseError
 from robobench.parsers.detect import parse_text
 
-# A cut log read with its note is the case these tests explore, not news.
-pytestmark = pytest.mark.filterwarnings("ignore::robobench.parsers.common.ReportNote")
 FILES = [*sorted(HEADLINES), "radiant/radiant2024.1_ice40up5k_lab7_impl_1.twr"]
 # More examples for the nightly run: ROBOBENCH_PROPERTY_EXAMPLES=500.
 EXAMPLES = settings(max_examples=int(os.environ.get("ROBOBENCH_PROPERTY_EXAMPLES", "12")), deadline=None,
