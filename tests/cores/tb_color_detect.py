@@ -12,6 +12,10 @@ from cocotb.triggers import FallingEdge, ReadOnly, RisingEdge
 from models import scenes, vision
 
 WIDTH, HEIGHT = param("WIDTH"), param("HEIGHT")
+# pixel_pass's thresholds and the proximity ones, where the test varies them (else the RTL's defaults).
+HIGH, LOW = param("HIGH", vision.HIGH), param("LOW", vision.LOW)
+THRESHOLDS = [param(f"PROX_T{k + 1}", t) for k, t in enumerate(vision.default_thresholds(WIDTH, HEIGHT))]
+CENTER_SHIFT = param("CENTER_SHIFT", vision.CENTER_SHIFT)
 SCENES = int(setting("SCENES"))
 SEED = int(setting("SEED", "1"))
 BW = (((WIDTH + 7) // 8) * HEIGHT).bit_length()
@@ -73,7 +77,7 @@ async def result(dut, limit: int = 64) -> tuple[vision.Detection, int]:
 
 
 def expected(image: np.ndarray, color: int) -> vision.Detection:
-    return vision.detect(vision.passes(vision.to_rgb444(image), color))
+    return vision.detect(vision.passes(vision.to_rgb444(image), color, HIGH, LOW), THRESHOLDS, CENTER_SHIFT)
 
 
 @cocotb.test()
@@ -128,3 +132,36 @@ async def reset_and_cut_frames(dut) -> None:
     dut.rst.value = 0
     await ReadOnly()
     assert (int(dut.count.value), int(dut.proximity.value), int(dut.centroid.value)) == (0, 0, 0)
+
+
+@cocotb.test()
+async def a_frame_starting_during_the_scan_abandons_it(dut) -> None:
+    """A new frame's first pixel within the 10 cycles of the last frame's decision: that decision is abandoned (no
+    result from it, the header's rule, however long the new frame takes), and the new frame's result is its own,
+    exact: one result per pair of frames."""
+    cocotb.start_soon(Clock(dut.clk, 10, unit="ns").start())
+    rng = np.random.default_rng(SEED + 2)
+    await reset(dut)
+    pulses = []
+    watching = cocotb.start_soon(_count_results(dut, pulses))
+    dut.color.value = vision.COLORS["blue"]
+    for gap in (0, 3, LATENCY - 2):  # cycles between the first frame's last pixel and the next frame's first
+        first = scenes.scene(rng, WIDTH, HEIGHT, "blue", "disc")
+        second = scenes.scene(rng, WIDTH, HEIGHT, "blue", "left_edge")
+        await stream(dut, vision.pack444(vision.to_rgb444(first)))
+        for _ in range(gap):
+            await FallingEdge(dut.clk)
+        await stream(dut, vision.pack444(vision.to_rgb444(second)))
+        found, _ = await result(dut)
+        assert found == expected(second, vision.COLORS["blue"]), f"gap {gap}: {found}"
+        for _ in range(3 * LATENCY):
+            await FallingEdge(dut.clk)
+        assert len(pulses) == 1, f"gap {gap}: {len(pulses)} results for two frames, the first one's abandoned"
+        pulses.clear()
+    watching.cancel()
+
+
+async def _count_results(dut, pulses: list[int]) -> None:
+    while True:
+        await RisingEdge(dut.result_valid)
+        pulses.append(1)
