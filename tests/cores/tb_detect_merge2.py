@@ -98,3 +98,61 @@ async def a_silent_camera_times_out_as_empty(dut) -> None:
     await send(dut, "left", left)
     _, timed_out = await result(dut, 40)
     assert timed_out == 0
+
+
+@cocotb.test()
+async def the_peak_is_the_highest_single_bin_not_the_highest_pair(dut) -> None:
+    """The paper's rule on a case where it and pairing by sums disagree: one tall bin at the left camera's outer
+    edge against two shorter neighbours in the right camera, whose sum is larger. The maximum is the tall bin."""
+    await reset(dut)
+    tall, short = 4 * THRESHOLDS[0], 5 * THRESHOLDS[0] // 2  # 2 * short > tall, all seen
+    left = vision.Detection(tall, (tall, 0, 0, 0, 0, 0, 0, 0), 0, 0)
+    right = vision.Detection(2 * short, (0, 0, short, short, 0, 0, 0, 0), 0, 0)
+    await send(dut, "left", left)
+    await send(dut, "right", right)
+    found, _ = await result(dut, 40)
+    assert found.centroid == 0b0000_0001, f"{found.centroid:08b}: the left edge's bin is the highest"
+    assert found == without_histogram(vision.merge_two(left, right, THRESHOLDS))
+
+
+@cocotb.test()
+async def both_cameras_in_the_same_cycle_and_one_camera_twice(dut) -> None:
+    """Both results valid in the same cycle make one result; a camera that reports twice before the other counts
+    with its latest."""
+    await reset(dut)
+    rng = np.random.default_rng(SEED + 2)
+    wide = scenes.scene(rng, 2 * WIDTH, HEIGHT, "green", "disc")
+    left, right = camera(wide[:, :WIDTH], vision.COLORS["green"]), camera(wide[:, WIDTH:], vision.COLORS["green"])
+    dut.left_histogram.value = flat(left.histogram)
+    dut.right_histogram.value = flat(right.histogram)
+    dut.left_valid.value = 1
+    dut.right_valid.value = 1
+    await FallingEdge(dut.clk)
+    dut.left_valid.value = 0
+    dut.right_valid.value = 0
+    found, timed_out = await result(dut, 40)
+    assert found == without_histogram(vision.merge_two(left, right, THRESHOLDS)) and not timed_out
+    for _ in range(20):  # and only one
+        await RisingEdge(dut.clk)
+        await ReadOnly()
+        assert not dut.result_valid.value, "one result for one pair"
+    await FallingEdge(dut.clk)
+    stale = camera(wide[:, WIDTH:][:, ::-1], vision.COLORS["green"])  # another picture, sent first
+    await send(dut, "right", stale)
+    await send(dut, "right", right)
+    await send(dut, "left", left)
+    found, _ = await result(dut, 40)
+    assert found == without_histogram(vision.merge_two(left, right, THRESHOLDS)), "the latest right result"
+
+
+@cocotb.test()
+async def a_silent_left_camera_times_out_as_empty(dut) -> None:
+    await reset(dut)
+    rng = np.random.default_rng(SEED + 3)
+    image = scenes.scene(rng, WIDTH, HEIGHT, "red", "right_edge")
+    right = camera(image, vision.COLORS["red"])
+    empty = vision.Detection(0, (0,) * 8, 0, 0)
+    await send(dut, "right", right)
+    found, timed_out = await result(dut, TIMEOUT + 40)
+    assert found == without_histogram(vision.merge_two(empty, right, THRESHOLDS)) and timed_out == 1
+    assert found.centroid == 0b1000_0000  # the right camera's outer edge is the merged view's bit 7

@@ -72,7 +72,22 @@ def detect(mask: np.ndarray, thresholds: list[int] | None = None, center_shift: 
 
 
 def merge_two(left: Detection, right: Detection, thresholds: list[int], center_shift: int = CENTER_SHIFT) -> Detection:
-    """Two side-by-side cameras as one: 16 bins over the wider view, pairs of bins become the 8 output bins."""
+    """Two side-by-side cameras as one, by the paper's rule: "the unified centroid comes from the maximum over both
+    histograms". The 16 bins of the wider view (the left camera's first) map to the 8 output bits two by two, so
+    the outer edge of either camera is the end bit on its side; the centroid is the output bit of the highest of
+    the 16 bins (of maxima in several output bins, the one nearest the centre, as for one camera); the proximity
+    counts both cameras' pixels. The centred rule is one camera's, on the highest bin each of output bits 3 and 4
+    covers. The histogram returned is those 8 output values."""
     wide = list(left.histogram) + list(right.histogram)
-    merged = [wide[2 * j] + wide[2 * j + 1] for j in range(8)]
-    return detect_from_counts(merged, thresholds, center_shift)
+    total = sum(wide)
+    proximity = sum(total >= t for t in thresholds)
+    outputs = [max(wide[2 * j], wide[2 * j + 1]) for j in range(8)]
+    if proximity == 0:
+        return Detection(total, tuple(outputs), 0, 0)
+    highest = max(wide)
+    holding = {k // 2 for k, value in enumerate(wide) if value == highest}
+    peak = next(j for j in CENTRE_OUT if j in holding)
+    m3, m4 = outputs[3], outputs[4]
+    if peak in (3, 4) and abs(m3 - m4) <= (m3 + m4) >> center_shift:
+        return Detection(total, tuple(outputs), proximity, 0b0001_1000)
+    return Detection(total, tuple(outputs), proximity, 1 << peak)

@@ -2,10 +2,12 @@
 // detect_merge2: two side-by-side cameras (no overlap) as one wider camera, in the one-camera format.
 //
 // The two 8-bin histograms make 16 bins over the wider view (left camera's bins 0-7, then the right's);
-// each pair of neighbours becomes one output bin, so output bin j covers input bins 2j and 2j+1 and an
-// object at the outer edge of either camera lands in bit 0 (left) or bit 7 (right). The peak, the centred
-// rule and the proximity are detect_decide's, on the merged bins and the sum of both counts, with counts
-// wide enough for two whole frames (no wrap-around at any count).
+// output bin j covers input bins 2j and 2j+1 and holds the larger of the two, so the peak of the output bins
+// is the maximum over both histograms, the paper's rule for the unified centroid, and an object at the outer
+// edge of either camera lands in bit 0 (left) or bit 7 (right). The peak (of equal maxima the output bin
+// nearest the centre), the centred rule (on output bins 3 and 4) and the proximity (of the sum of both counts)
+// are detect_decide's, with counts wide enough for two whole frames (no wrap-around at any count).
+// A camera that reports twice before the other does once counts with its latest result.
 //
 // It waits for one result from each camera (left_valid, right_valid, in either order). If one camera has
 // reported and the other has not within TIMEOUT_CYCLES, the missing one counts as an empty frame and
@@ -29,7 +31,6 @@ module detect_merge2 #(
     parameter integer CENTER_SHIFT   = 3,
     parameter integer TIMEOUT_CYCLES = 1_000_000,
     localparam integer BW  = $clog2(((WIDTH + 7) / 8) * HEIGHT + 1),  // one camera's bin
-    localparam integer MBW = BW + 1,                                  // a merged bin: two of them
     localparam integer CW  = $clog2(2 * WIDTH * HEIGHT + 1)
 ) (
     input  wire            clk,
@@ -50,7 +51,7 @@ module detect_merge2 #(
     reg [8*BW-1:0]  left_q, right_q;
     reg             have_left, have_right;
     reg [TW-1:0]    waited;
-    reg [8*MBW-1:0] merged;
+    reg [8*BW-1:0]  merged;
     reg [CW-1:0]    total;
     reg             start;
     reg             start_timed_out;  // the pending result comes from a timeout
@@ -61,25 +62,27 @@ module detect_merge2 #(
     wire            got_left  = have_left || left_valid;
     wire            got_right = have_right || right_valid;
     wire            timeout   = (got_left ^ got_right) && {{(32 - TW){1'b0}}, waited} >= TIMEOUT_CYCLES;
-    wire [8*MBW-1:0] pairs;
-    wire [CW-1:0]   pair_total =
-        {{(CW - MBW){1'b0}}, pairs[0*MBW +: MBW]} + {{(CW - MBW){1'b0}}, pairs[1*MBW +: MBW]} +
-        {{(CW - MBW){1'b0}}, pairs[2*MBW +: MBW]} + {{(CW - MBW){1'b0}}, pairs[3*MBW +: MBW]} +
-        {{(CW - MBW){1'b0}}, pairs[4*MBW +: MBW]} + {{(CW - MBW){1'b0}}, pairs[5*MBW +: MBW]} +
-        {{(CW - MBW){1'b0}}, pairs[6*MBW +: MBW]} + {{(CW - MBW){1'b0}}, pairs[7*MBW +: MBW]};
+    wire [8*BW-1:0] pairs;
+    wire [CW-1:0]   sums [0:8];  // running sum of the 16 wide bins, two a step: the total of both counts
 
-    // Output bin j: wide bins 2j and 2j+1; the left camera's for j < 4, the right's after.
+    // Output bin j: the larger of wide bins 2j and 2j+1; the left camera's for j < 4, the right's after.
     genvar j;
     generate
-        for (j = 0; j < 4; j = j + 1) begin : pair
-            wire [BW-1:0] left_a  = got_left ? left_now[(2*j)*BW +: BW] : {BW{1'b0}};
-            wire [BW-1:0] left_b  = got_left ? left_now[(2*j+1)*BW +: BW] : {BW{1'b0}};
-            wire [BW-1:0] right_a = got_right ? right_now[(2*j)*BW +: BW] : {BW{1'b0}};
-            wire [BW-1:0] right_b = got_right ? right_now[(2*j+1)*BW +: BW] : {BW{1'b0}};
-            assign pairs[j*MBW +: MBW]       = {1'b0, left_a} + {1'b0, left_b};
-            assign pairs[(j+4)*MBW +: MBW]   = {1'b0, right_a} + {1'b0, right_b};
+        assign sums[0] = {CW{1'b0}};
+        for (j = 0; j < 8; j = j + 1) begin : pair
+            wire [BW-1:0] a, b;
+            if (j < 4) begin : left_side
+                assign a = got_left ? left_now[(2*j)*BW +: BW] : {BW{1'b0}};
+                assign b = got_left ? left_now[(2*j+1)*BW +: BW] : {BW{1'b0}};
+            end else begin : right_side
+                assign a = got_right ? right_now[(2*(j-4))*BW +: BW] : {BW{1'b0}};
+                assign b = got_right ? right_now[(2*(j-4)+1)*BW +: BW] : {BW{1'b0}};
+            end
+            assign pairs[j*BW +: BW] = (a > b) ? a : b;
+            assign sums[j+1] = sums[j] + {{(CW - BW){1'b0}}, a} + {{(CW - BW){1'b0}}, b};
         end
     endgenerate
+    wire [CW-1:0]   pair_total = sums[8];
 
     always @(posedge clk) begin
         if (rst) begin
@@ -88,7 +91,7 @@ module detect_merge2 #(
             have_left       <= 1'b0;
             have_right      <= 1'b0;
             waited          <= {TW{1'b0}};
-            merged          <= {(8*MBW){1'b0}};
+            merged          <= {(8*BW){1'b0}};
             total           <= {CW{1'b0}};
             start           <= 1'b0;
             start_timed_out <= 1'b0;
@@ -117,7 +120,7 @@ module detect_merge2 #(
     assign timed_out = result_valid ? start_timed_out : timed_out_q;
 
     detect_decide #(
-        .BW(MBW), .CW(CW), .PROX_T1(PROX_T1), .PROX_T2(PROX_T2), .PROX_T3(PROX_T3), .PROX_T4(PROX_T4),
+        .BW(BW), .CW(CW), .PROX_T1(PROX_T1), .PROX_T2(PROX_T2), .PROX_T3(PROX_T3), .PROX_T4(PROX_T4),
         .PROX_T5(PROX_T5), .PROX_T6(PROX_T6), .PROX_T7(PROX_T7), .CENTER_SHIFT(CENTER_SHIFT)
     ) decide (
         .clk(clk), .rst(rst), .start(start), .cancel(1'b0), .histogram(merged), .total(total),
