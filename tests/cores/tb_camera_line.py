@@ -249,3 +249,81 @@ async def a_color_change_during_a_frame_applies_from_the_next(dut) -> None:
         assert bench.results == [detected[new]], f"the frame after the change: {bench.results}"
         bench.results.clear()
         old = new
+
+
+def href_glitch(words: np.ndarray) -> np.ndarray:
+    """HREF low for three PCLKs in the middle of the frame's middle line."""
+    lines = np.flatnonzero(np.diff((words & ov7670.HREF) != 0) & ((words[1:] & ov7670.HREF) != 0)) + 1
+    start = lines[len(lines) // 2]
+    edited = words.copy()
+    edited[start + SRC_W: start + SRC_W + 3] &= np.uint16(~ov7670.HREF & 0xFFFF)
+    return edited
+
+
+def byte_lost(words: np.ndarray) -> np.ndarray:
+    """One line one byte short (an odd byte count): the middle line loses its last byte to the blanking."""
+    lines = np.flatnonzero(np.diff((words & ov7670.HREF) != 0) & ((words[1:] & ov7670.HREF) != 0)) + 1
+    edited = words.copy()
+    edited[lines[len(lines) // 2] + 2 * SRC_W - 1] &= np.uint16(~ov7670.HREF & 0xFFFF)
+    return edited
+
+
+def vsync_glitch(words: np.ndarray) -> np.ndarray:
+    """VSYNC high for four PCLKs in the middle of the frame (between two of its lines)."""
+    lines = np.flatnonzero(np.diff((words & ov7670.HREF) != 0) & ((words[1:] & ov7670.HREF) != 0)) + 1
+    edited = words.copy()
+    edited[lines[len(lines) // 2] - 6: lines[len(lines) // 2] - 2] |= ov7670.VSYNC
+    return edited
+
+
+@cocotb.test()
+async def a_glitch_spoils_only_its_own_frame(dut) -> None:
+    """An HREF glitch in mid-line, a line one byte short, a VSYNC glitch in mid-frame, a reset while HREF is high:
+    no detection from that frame; PCLK stopping for a while in mid-frame: the frame is whole and detected. After
+    each, the next whole frame's detection equals the model."""
+    bench = Bench(dut)
+    await bench.start()
+    rng = np.random.default_rng(SEED + 5)
+    await bench.set_color(vision.COLORS["red"])
+    good = scenes.scene(rng, SRC_W, SRC_H, "red", "disc")
+    want = vision.detect(vision.passes(vision.to_rgb444(good[::SCALE, ::SCALE]), vision.COLORS["red"]))
+    started = cocotb.utils.get_sim_time("ns")
+    await bench.camera.frame(good)
+    duration = cocotb.utils.get_sim_time("ns") - started
+    await bench.settle()
+    assert bench.results == [want]
+    bench.results.clear()
+
+    async def then_a_good_frame(fault: str) -> None:
+        await bench.camera.frame(good)
+        await bench.settle()
+        assert bench.results == [want], f"after {fault}: {bench.results}"
+        bench.results.clear()
+
+    for fault, edit in (("an HREF glitch", href_glitch), ("a lost byte", byte_lost), ("a VSYNC glitch", vsync_glitch)):
+        await bench.camera.frame(good, edit=edit)
+        await bench.settle()
+        assert bench.results == [], f"{fault}: the frame gave {bench.results}"
+        await then_a_good_frame(fault)
+
+    playing = cocotb.start_soon(bench.camera.frame(good))  # a reset of both domains while a line is coming in
+    await RisingEdge(dut.href)
+    await Timer(SRC_W * 40, unit="ns")
+    dut.pclk_rst.value = 1
+    dut.sys_rst.value = 1
+    await Timer(400, unit="ns")
+    dut.pclk_rst.value = 0
+    dut.sys_rst.value = 0
+    await playing
+    await bench.settle()
+    assert bench.results == [], f"a reset in mid-line: the frame gave {bench.results}"
+    await then_a_good_frame("a reset")
+
+    playing = cocotb.start_soon(bench.camera.frame(good))  # PCLK stops for a fifth of a frame, then goes on
+    await Timer(duration // 2, unit="ns")
+    await bench.camera.stop_pclk(duration // 5)
+    await playing
+    await bench.settle()
+    assert bench.results == [want], f"PCLK paused: the whole frame is detected, got {bench.results}"
+    bench.results.clear()
+    await then_a_good_frame("a pause of PCLK")

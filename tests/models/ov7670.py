@@ -10,15 +10,16 @@ word per PCLK), so the bench pays for a frame in numpy rather than for every PCL
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 from cocotb.clock import Clock
-from cocotb.triggers import FallingEdge, RisingEdge
+from cocotb.triggers import FallingEdge, RisingEdge, Timer
 
 from robobench.sim.ov7670 import DATASHEET, RGB444, RGB565, Timing, pixel_bytes
 
-__all__ = ["RGB444", "RGB565", "Ov7670", "Timing", "bus_words", "pixel_bytes"]
+__all__ = ["HREF", "RGB444", "RGB565", "VSYNC", "Ov7670", "Timing", "bus_words", "pixel_bytes"]
 
 VSYNC, HREF = 1 << 9, 1 << 8  # a player word: {vsync, href, d[7:0]}
 
@@ -61,13 +62,24 @@ class Ov7670:
         self.held = 0  # D after the last frame
         self.play.value = 0
         self.length.value = 0
+        self.period_ns = period_ns
         self.clock = Clock(pclk, period_ns, unit="ns").start()
 
+    async def stop_pclk(self, ns: int) -> None:
+        """PCLK stops (low) for ``ns`` and starts again: a loose cable, or a sensor reset by a brown-out."""
+        self.clock.cancel()
+        self.pclk.value = 0
+        await Timer(ns, unit="ns")
+        self.clock = Clock(self.pclk, self.period_ns, unit="ns").start()
+
     async def frame(self, image: np.ndarray, vsync: bool = True, lines: int | None = None,
-                    extra_lines: int = 0, line_bytes: int | None = None) -> None:
-        """Play one frame (faults as bus_words takes them); return on its last PCLK."""
+                    extra_lines: int = 0, line_bytes: int | None = None,
+                    edit: Callable[[np.ndarray], np.ndarray] | None = None) -> None:
+        """Play one frame (faults as bus_words takes them, or ``edit`` of its pin words: a glitch); return on its
+        last PCLK."""
         words = bus_words(pixel_bytes(image, self.fmt), self.timing, self.held, vsync, lines, extra_lines,
                           line_bytes)
+        words = edit(words) if edit is not None else words
         self.held = int(words[-1]) & 0xFF
         self.file.write_text("\n".join(map("{:03x}".format, words.tolist())) + "\n")
         self.length.value = len(words)

@@ -18,6 +18,8 @@
 // Robustness: nothing is emitted before the first VSYNC after reset; every VSYNC restarts the frame;
 // pixels beyond WIDTH or lines beyond HEIGHT are dropped and the counters saturate, so a frame cut short,
 // extra lines, long lines or a missing VSYNC never address outside the frame; the next VSYNC resynchronizes.
+// A line of the frame that ends short (HREF falling early: a glitch, a lost byte, an odd byte count) spoils
+// the frame: it gets no pix_eof, so no detection is made from it, and the next VSYNC starts a good one.
 //
 // Parameters: FORMAT, SRC_WIDTH, SRC_HEIGHT, SCALE (a power of two), PIXELS_PER_WORD (frame_buffer's).
 // Reset (synchronous to pclk): waits for a VSYNC; outputs low.
@@ -73,6 +75,7 @@ module ov7670_capture #(
     end
 
     reg           armed;       // a VSYNC has been seen: line and pixel positions are known
+    reg           spoiled;     // a line of this frame ended short
     reg           second_byte;
     reg [7:0]     first_byte;
     reg [SXW-1:0] src_x;
@@ -98,6 +101,7 @@ module ov7670_capture #(
     always @(posedge pclk) begin
         if (rst) begin
             armed       <= 1'b0;
+            spoiled     <= 1'b0;
             second_byte <= 1'b0;
             first_byte  <= 8'd0;
             src_x       <= {SXW{1'b0}};
@@ -117,6 +121,7 @@ module ov7670_capture #(
             pix_eof   <= 1'b0;
             if (vsync_q) begin
                 armed       <= 1'b1;
+                spoiled     <= 1'b0;
                 second_byte <= 1'b0;
                 src_x       <= {SXW{1'b0}};
                 src_y       <= {SYW{1'b0}};
@@ -140,13 +145,15 @@ module ov7670_capture #(
                         pix_rgb   <= rgb;
                         pix_sof   <= (x_full == 0) && (y_full == 0);
                         pix_eof   <= ({{(32 - SXW){1'b0}}, x_full} == WIDTH - 1) &&
-                                     ({{(32 - SYW){1'b0}}, y_full} == HEIGHT - 1);
+                                     ({{(32 - SYW){1'b0}}, y_full} == HEIGHT - 1) && !spoiled;
                         pix_addr  <= next_addr;  // kept pixels of a line are consecutive from x = 0
                         next_addr <= after_next;
                     end
                 end
             end else if (href_prev) begin  // a line ends
                 if (src_y != SY_MAX) src_y <= src_y + 1'b1;
+                if ({{(32 - SYW){1'b0}}, src_y} < SRC_HEIGHT && {{(32 - SXW){1'b0}}, src_x} < SRC_WIDTH)
+                    spoiled <= 1'b1;
                 if (line_kept) row_base <= next_row;
             end
         end
