@@ -342,8 +342,22 @@ def _report_note_printer(seen: set[str]) -> Callable[..., None]:
     return show
 
 
+# Commands that act on the checkout robobench is installed from (its cores, build/ and reports/); parse and env
+# read what they are given.
+ON_THE_CHECKOUT = {"run", "import", "goals", "regress", "merge", "tables", "report", "sim", "program"}
+
+
+def say_which_checkout(command: str, here: Path) -> None:
+    """One line when the command runs outside the checkout it acts on: its paths come from where robobench is
+    installed, not from the current directory."""
+    if command in ON_THE_CHECKOUT and not here.resolve().is_relative_to(REPOSITORY):
+        print(f"robobench: acting on the checkout {REPOSITORY} (where it is installed from), not on {here}",
+              file=sys.stderr)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
+    say_which_checkout(args.command, Path.cwd())
     try:
         use_libraries(getattr(args, "cores_root", None))
         with warnings.catch_warnings():  # restores the caller's warning display on return
