@@ -18,8 +18,9 @@
 // Robustness: nothing is emitted before the first VSYNC after reset; every VSYNC restarts the frame;
 // pixels beyond WIDTH or lines beyond HEIGHT are dropped and the counters saturate, so a frame cut short,
 // extra lines, long lines or a missing VSYNC never address outside the frame; the next VSYNC resynchronizes.
-// A line of the frame that ends short (HREF falling early: a glitch, a lost byte, an odd byte count) spoils
-// the frame: it gets no pix_eof, so no detection is made from it, and the next VSYNC starts a good one.
+// A kept line that ends short (HREF falling early: a glitch, a lost byte, an odd byte count) spoils the frame:
+// it gets no pix_eof, so no detection is made from it, and the next VSYNC starts a good one. The lines the
+// downscale drops carry no pixel and are not checked (the closed loop's simulation shortens them to two bytes).
 //
 // Parameters: FORMAT, SRC_WIDTH, SRC_HEIGHT, SCALE (a power of two), PIXELS_PER_WORD (frame_buffer's).
 // Reset (synchronous to pclk): waits for a VSYNC; outputs low.
@@ -152,8 +153,7 @@ module ov7670_capture #(
                 end
             end else if (href_prev) begin  // a line ends
                 if (src_y != SY_MAX) src_y <= src_y + 1'b1;
-                if ({{(32 - SYW){1'b0}}, src_y} < SRC_HEIGHT && {{(32 - SXW){1'b0}}, src_x} < SRC_WIDTH)
-                    spoiled <= 1'b1;
+                if (line_kept && {{(32 - SXW){1'b0}}, src_x} < SRC_WIDTH) spoiled <= 1'b1;
                 if (line_kept) row_base <= next_row;
             end
         end
