@@ -28,7 +28,6 @@ VERSION = re.compile(r"^(?P<version>\d+\.\d+(?:\.\d+)?(?:std|pro)?(?:\.\d+)?)\s+
 VERSION_IN_TITLE = re.compile(r"Version (?P<version>\d+\.\d+(?:\.\d+)?(?:std|pro)?(?:\.\d+)?) Build\b")
 SUMMARY_TITLES = ("; Fitter Summary", "; Flow Summary")
 FMAX_TITLE = re.compile(r"^; (?P<corner>(?P<model>Slow|Fast)\b.*?(?:(?P<temperature>-?\d+)C)?) Model Fmax Summary\s*;")
-FMAX_ROW = re.compile(r"^; (?P<fmax>\d+(?:\.\d+)?) MHz\s*; (?P<restricted>\d+(?:\.\d+)?) MHz\s*; (?P<clock>[^;]+?)\s*;")
 STATUS_DATE = re.compile(r"^Successful - (?P<date>.+)$")
 
 
@@ -156,16 +155,16 @@ def parse_timing_report(text: str, path: str) -> list[Record]:
         title = FMAX_TITLE.match(line)
         if title and title.group("model") == "Slow":
             rows = []
-            for number_line, cells in _table(lines, index, path)[1:]:
-                row = FMAX_ROW.match(lines[number_line - 1])
-                if not row:
+            for number_line, cells in _table(lines, index, path)[1:]:  # below its header row
+                restricted = _mhz(cells[1]) if len(cells) >= 3 else None
+                if restricted is None or _mhz(cells[0]) is None:
                     raise ParseError(path, number_line, "'; X MHz ; Y MHz ; clock ;'", repr(";".join(cells)[:40]))
-                rows.append((row.group("clock"), float(row.group("restricted"))))
+                rows.append((cells[2], restricted))
             temperature = int(title.group("temperature")) if title.group("temperature") else None
             corners.append((temperature, title.group("corner"), rows))
     if not corners:
         raise ParseError(path, 1, "a 'Slow ... Model Fmax Summary' table", "none")
-    summary = {cells[0]: cells[1] for _, cells in _summary_rows(lines, path)}
+    summary = _timing_summary(lines, path)
     printed = next((value for key, value in summary.items() if key.endswith("Version")), "")  # Quartus II 64-Bit ...
     version = VERSION.match(printed.removeprefix("Version ").strip())
     if version is None:  # before the summary table had it, the report's third line: "Quartus ... Version 13.0.1"
@@ -186,7 +185,7 @@ def parse_timing_report(text: str, path: str) -> list[Record]:
 TIMING_SUMMARY_TITLES = ("Timing Analyzer Summary", "TimeQuest Timing Analyzer Summary")
 
 
-def _summary_rows(lines: list[str], path: str) -> list[tuple[int, list[str]]]:
-    """The ``; key ; value ;`` rows of the report's Timing Analyzer Summary (device, family, version)."""
+def _timing_summary(lines: list[str], path: str) -> dict[str, str]:
+    """{key: value} of the report's Timing Analyzer Summary (device, family, version); empty without one."""
     at = next((i for title in TIMING_SUMMARY_TITLES if (i := _titled(lines, title)) is not None), None)
-    return [(n, cells) for n, cells in (_table(lines, at, path) if at is not None else []) if len(cells) >= 2]
+    return {cells[0]: cells[1] for _, cells in (_table(lines, at, path) if at is not None else []) if len(cells) >= 2}

@@ -120,11 +120,14 @@ def _section(lines: list[str], title: str) -> tuple[int, list[str]] | None:
     return start + 3, body
 
 
-def _columns(path: str, first: int, body: list[str], title: str) -> tuple[int, list[str], list[dict[str, str]]]:
-    """(line index, column names, rows) of the one table of a section. Vivado right-aligns every number at the end
-    of its column's rule of dashes and leaves a cell blank where the clock has no such path (a clock with only
-    pulse-width checks has no WNS): a cell is the token that ends inside its column, never the next one along.
-    Clock names are indented under the clock they are generated from; the name is the row's first token."""
+Row = tuple[int, dict[str, str]]  # (line number, {column: cell})
+
+
+def _columns(path: str, first: int, body: list[str], title: str) -> tuple[list[str], list[Row]]:
+    """(column names, rows) of the one table of a section. Vivado right-aligns every number at the end of its
+    column's rule of dashes and leaves a cell blank where the clock has no such path (a clock with only pulse-width
+    checks has no WNS): a cell is the token that ends inside its column, never the next one along. Clock names are
+    indented under the clock they are generated from; the name is the row's first token."""
     header_at = next((k for k, line in enumerate(body) if line.strip()), None)
     if header_at is None or header_at + 1 >= len(body) or not body[header_at + 1].lstrip().startswith("-"):
         raise ParseError(path, first + (header_at or 0) + 1, f"the {title!r} table's header and rule of dashes",
@@ -148,9 +151,8 @@ def _columns(path: str, first: int, body: list[str], title: str) -> tuple[int, l
                 raise ParseError(path, first + offset + 1, f"values aligned under the columns of {title!r}",
                                  repr(token.group()[:40]))
             row[names[column]] = token.group()
-        row["_line"] = str(first + offset + 1)
-        rows.append(row)
-    return first + header_at, names, rows
+        rows.append((first + offset + 1, row))
+    return names, rows
 
 
 def parse_timing_summary(text: str, path: str) -> list[Record]:
@@ -173,13 +175,13 @@ def parse_timing_summary(text: str, path: str) -> list[Record]:
     intra = _section(lines, "Intra Clock Table")
     if intra is None:
         raise ParseError(path, len(lines), "an '| Intra Clock Table' section after the clocks", "end of file")
-    _, names, rows = _columns(path, *intra, "Intra Clock Table")
+    names, rows = _columns(path, *intra, "Intra Clock Table")
     wns_column = next((name for name in names if name.startswith("WNS")), None)
     if wns_column is None:
         raise ParseError(path, intra[0] + 1, "a WNS(ns) column in the 'Intra Clock Table'", repr(names[:3]))
     records = []
-    for row in rows:
-        clock, line = row[names[0]], int(row["_line"])
+    for line, row in rows:
+        clock = row[names[0]]
         if clock not in clocks:
             raise ParseError(path, line, "a clock of the 'Clock Summary'", repr(clock[:40]))
         if wns_column not in row:
