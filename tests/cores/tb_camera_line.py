@@ -251,9 +251,15 @@ async def a_color_change_during_a_frame_applies_from_the_next(dut) -> None:
         old = new
 
 
+def line_starts(words: np.ndarray) -> np.ndarray:
+    """The index of each line's first word (where HREF rises) in a frame's pin words."""
+    href = (words & ov7670.HREF) != 0
+    return np.flatnonzero(~href[:-1] & href[1:]) + 1
+
+
 def href_glitch(words: np.ndarray) -> np.ndarray:
     """HREF low for three PCLKs in the middle of the frame's middle line."""
-    lines = np.flatnonzero(np.diff((words & ov7670.HREF) != 0) & ((words[1:] & ov7670.HREF) != 0)) + 1
+    lines = line_starts(words)
     start = lines[len(lines) // 2]
     edited = words.copy()
     edited[start + SRC_W: start + SRC_W + 3] &= np.uint16(~ov7670.HREF & 0xFFFF)
@@ -262,7 +268,7 @@ def href_glitch(words: np.ndarray) -> np.ndarray:
 
 def byte_lost(words: np.ndarray) -> np.ndarray:
     """One line one byte short (an odd byte count): the middle line loses its last byte to the blanking."""
-    lines = np.flatnonzero(np.diff((words & ov7670.HREF) != 0) & ((words[1:] & ov7670.HREF) != 0)) + 1
+    lines = line_starts(words)
     edited = words.copy()
     edited[lines[len(lines) // 2] + 2 * SRC_W - 1] &= np.uint16(~ov7670.HREF & 0xFFFF)
     return edited
@@ -270,7 +276,7 @@ def byte_lost(words: np.ndarray) -> np.ndarray:
 
 def vsync_glitch(words: np.ndarray) -> np.ndarray:
     """VSYNC high for four PCLKs in the middle of the frame (between two of its lines)."""
-    lines = np.flatnonzero(np.diff((words & ov7670.HREF) != 0) & ((words[1:] & ov7670.HREF) != 0)) + 1
+    lines = line_starts(words)
     edited = words.copy()
     edited[lines[len(lines) // 2] - 6: lines[len(lines) // 2] - 2] |= ov7670.VSYNC
     return edited

@@ -21,7 +21,7 @@ BIN_MAX = (1 << BW) - 1
 
 
 async def start(dut) -> None:
-    cocotb.start_soon(_clock(dut))
+    cocotb.start_soon(Clock(dut.clk, 10, unit="ns").start())
     dut.rst.value = 1
     dut.start.value = 0
     dut.cancel.value = 0
@@ -33,10 +33,6 @@ async def start(dut) -> None:
             int(dut.centroid.value)) == (0, 0, 0, 0), "reset: no result, outputs zero"
     await FallingEdge(dut.clk)
     dut.rst.value = 0
-
-
-async def _clock(dut) -> None:
-    await Clock(dut.clk, 10, unit="ns").start()
 
 
 async def decide(dut, histogram: list[int], total: int | None = None) -> vision.Detection:
@@ -123,14 +119,12 @@ async def ties_go_to_the_bin_nearest_the_centre(dut) -> None:
 @cocotb.test()
 async def random_histograms_match_the_model(dut) -> None:
     await start(dut)
+    assert 8 * BIN_MAX < 1 << CW, "eight full bins fit the total"
     rng = random.Random(BW * 1000 + SHIFT)
     for number in range(150):
         histogram = [rng.randint(0, BIN_MAX) if rng.random() < 0.6 else 0 for _ in range(8)]
-        total = min(sum(histogram), (1 << CW) - 1)
-        found = await decide(dut, histogram, total)
+        found = await decide(dut, histogram)
         want = vision.detect_from_counts(histogram, THRESHOLDS, SHIFT)
-        want = vision.Detection(total, want.histogram, sum(total >= t for t in THRESHOLDS),
-                                want.centroid if sum(total >= t for t in THRESHOLDS) else 0)
         assert found == want, f"histogram {number} {histogram}: {found} != {want}"
 
 

@@ -83,18 +83,24 @@ async def merged_scenes_match_the_model(dut) -> None:
         assert found == want and not timed_out, f"scene {number} ({color}, {kind}, seed {SEED}): {found} != {want}"
 
 
+async def alone(dut, side: str, rng: np.random.Generator) -> tuple[vision.Detection, vision.Detection]:
+    """One camera reports an object at its outer edge and the other stays silent: after the timeout the result is
+    the merge with an empty frame, with timed_out high. Returns (that result, the camera's detection)."""
+    seen = camera(scenes.scene(rng, WIDTH, HEIGHT, "red", f"{side}_edge"), vision.COLORS["red"])
+    empty = vision.Detection(0, (0,) * 8, 0, 0)
+    await send(dut, side, seen)
+    found, timed_out = await result(dut, TIMEOUT + 40)
+    pair = (seen, empty) if side == "left" else (empty, seen)
+    assert found == without_histogram(vision.merge_two(*pair, THRESHOLDS)) and timed_out == 1
+    return found, seen
+
+
 @cocotb.test()
 async def a_silent_camera_times_out_as_empty(dut) -> None:
     await reset(dut)
-    rng = np.random.default_rng(SEED + 1)
-    image = scenes.scene(rng, WIDTH, HEIGHT, "red", "left_edge")
-    left = camera(image, vision.COLORS["red"])
-    empty = vision.Detection(0, (0,) * 8, 0, 0)
-    await send(dut, "left", left)
-    found, timed_out = await result(dut, TIMEOUT + 40)
-    assert found == without_histogram(vision.merge_two(left, empty, THRESHOLDS)) and timed_out == 1
+    found, left = await alone(dut, "left", np.random.default_rng(SEED + 1))
     assert found.centroid == 0b0000_0001  # the left camera's outer edge is the merged view's bit 0
-    await send(dut, "right", camera(image, vision.COLORS["red"]))
+    await send(dut, "right", left)
     await send(dut, "left", left)
     _, timed_out = await result(dut, 40)
     assert timed_out == 0
@@ -148,11 +154,5 @@ async def both_cameras_in_the_same_cycle_and_one_camera_twice(dut) -> None:
 @cocotb.test()
 async def a_silent_left_camera_times_out_as_empty(dut) -> None:
     await reset(dut)
-    rng = np.random.default_rng(SEED + 3)
-    image = scenes.scene(rng, WIDTH, HEIGHT, "red", "right_edge")
-    right = camera(image, vision.COLORS["red"])
-    empty = vision.Detection(0, (0,) * 8, 0, 0)
-    await send(dut, "right", right)
-    found, timed_out = await result(dut, TIMEOUT + 40)
-    assert found == without_histogram(vision.merge_two(empty, right, THRESHOLDS)) and timed_out == 1
+    found, _ = await alone(dut, "right", np.random.default_rng(SEED + 3))
     assert found.centroid == 0b1000_0000  # the right camera's outer edge is the merged view's bit 7
