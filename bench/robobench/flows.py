@@ -4,7 +4,8 @@ under, the program that must be on PATH, the nextpnr tool and bitstream of the o
 from the target's options, and which report files hold the results. Every other module asks this one.
 
 Open flows run on the PyPI tools (the adapter maps their names): trellis (ECP5), icestorm (iCE40), apicula (Gowin:
-nextpnr-himbaechel-gowin and apycula's gowin_pack; its run stage programs the board, so builds stop before it) and
+nextpnr-himbaechel-gowin and apycula's gowin_pack; its run stage programs the board, so builds stop before it),
+oxide (Lattice Nexus, to the routed design) and gatemate (Cologne Chip GateMate, to the routed design) and
 edalize's generic flow with yosys alone (synthesis-only targets). The same generic flow with yosys' Xilinx or Intel
 synthesis gives the **synthesis estimates** for the paper's vendor parts, a toolchain of their own (yosys-xc7)
 so no reader takes them for Vivado's numbers. (An Intel estimate is not here yet: yosys 0.70's synth_intel maps no
@@ -111,6 +112,13 @@ FLOWS = (
          report_tools=("yosys", "nextpnr-ice40", "icepack", "icetime")),
     Flow("apicula", OPEN_TOOLCHAIN, gowin_part, nextpnr="nextpnr-himbaechel-gowin", bitstream=".fs",
          report_tools=("yosys", "nextpnr-himbaechel-gowin", "gowin_pack"), programs=True),
+    # Lattice Nexus through edalize's oxide tool; prjoxide (its packer) is on no registry: the launcher says so and
+    # the build ends at the routed .fasm. GateMate through edalize's generic yosys flow, placed and routed by a
+    # post-build hook (targets/gatemate): edalize's own gatemate tool runs the vendor's p_r.
+    Flow("oxide", OPEN_TOOLCHAIN, _vendor_option("device"), nextpnr="nextpnr-nexus",
+         report_tools=("yosys", "nextpnr-nexus")),
+    Flow("gatemate", OPEN_TOOLCHAIN, _vendor_option("device"), nextpnr="nextpnr-himbaechel-gatemate",
+         report_tools=("yosys", "nextpnr-himbaechel-gatemate"), tool="yosys", edalize="generic", arches=("gatemate",)),
     Flow("yosys", OPEN_TOOLCHAIN, lambda options: None, report_tools=("yosys",), tool="yosys", edalize="generic",
          arches=("ecp5", "ice40")),
     Flow("yosys-xc7", "yosys-xc7", _vendor_option("part"), report_tools=("yosys",), tool="yosys", edalize="generic",

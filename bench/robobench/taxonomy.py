@@ -110,6 +110,47 @@ GOWIN: dict[str, ClassUnit] = {
     "DCS": ("clock_buffer", "DCS"),
 }
 
+# Lattice Nexus (CrossLink-NX, Certus-NX), yosys synth_nexus cells and nextpnr-nexus BELs. An OXIDE_COMB is one
+# LUT4 site, as on the ECP5; an EBR is an 18-Kbit block (DP16K and its one-port and pseudo-dual-port shapes), an
+# LRAM a 512-Kbit one. nextpnr counts a multiplier's pieces (MULT9_CORE, PREADD9_CORE, REG18_CORE) as it places them.
+NEXUS_FLIP_FLOPS = tuple(f"{prefix}FD1P3{kind}" for prefix in ("", "I", "O") for kind in ("BX", "DX", "IX", "JX"))
+NEXUS: dict[str, ClassUnit] = {
+    "LUT4": ("logic", "LUT4"),
+    "WIDEFN9": ("logic", "WIDEFN9"),
+    "INV": ("logic", "INV"),
+    "OXIDE_COMB": ("logic", "LUT4"),
+    "CCU2": ("carry", "CCU2"),
+    **{name: ("ff", "FF") for name in (*NEXUS_FLIP_FLOPS, "OXIDE_FF")},
+    **{name: ("bram", "EBR") for name in ("DP16K", "PDP16K", "PDPSC16K", "SP16K", "OXIDE_EBR")},
+    **{name: ("bram", "LRAM") for name in ("DPSC512K", "PDPSC512K", "SP512K", "LRAM_CORE")},
+    **{name: ("lutram", name) for name in ("DPR16X4", "SPR16X4", "RAMW")},
+    **{name: ("dsp", name) for name in ("MULT9X9", "MULT18X18", "MULT18X36", "MULT36X36", "MULTPREADD9X9",
+                                         "MULTPREADD18X18", "MULTADDSUB18X18", "MULTADDSUB36X36", "MULT9_CORE",
+                                         "MULT18_CORE", "MULT18X36_CORE", "MULT36_CORE", "PREADD9_CORE",
+                                         "REG18_CORE", "ACC54_CORE")},
+    **{name: ("io", "IO") for name in ("IB", "OB", "BB", "OBZ", "SEIO33_CORE", "SEIO18_CORE", "DIFFIO18_CORE")},
+    **{name: ("other", "IO logic") for name in ("ODDRX1", "IDDRX1", "SIOLOGIC", "IOLOGIC")},
+    **{name: ("pll", "PLL") for name in ("PLL", "PLL_CORE")},
+    "DCC": ("clock_buffer", "DCC"),
+}
+# Cologne Chip GateMate, yosys synth_gatemate cells and nextpnr-himbaechel-gatemate BELs. A CPE (programmable
+# element) holds two LUT-tree halves (CPE_LT) and two flip-flops, so nextpnr's logic count is in halves; a RAM_HALF
+# is one 20-Kbit half of a 40-Kbit block (yosys' CC_BRAM_40K takes two).
+GATEMATE: dict[str, ClassUnit] = {
+    **{name: ("logic", "LUT cell") for name in ("CC_LUT1", "CC_LUT2", "CC_LUT3", "CC_LUT4", "CC_L2T4", "CC_L2T5",
+                                                "CC_MX2", "CC_MX4", "CC_MX8")},
+    "CPE_LT": ("logic", "CPE_LT"),
+    **{name: ("carry", name) for name in ("CC_ADDF", "CPE_ADDF", "CPE_ADDF2")},
+    **{name: ("ff", "FF") for name in ("CC_DFF", "CC_DLT", "CPE_FF")},
+    "CC_BRAM_20K": ("bram", "RAM_HALF"),
+    "CC_BRAM_40K": ("bram", "RAM40K"),
+    "RAM_HALF": ("bram", "RAM_HALF"),
+    "CC_MULT": ("dsp", "CC_MULT"),  # a soft multiplier: yosys maps it into CPEs, nextpnr places no DSP
+    **{name: ("io", "GPIO") for name in ("CC_IBUF", "CC_OBUF", "CC_IOBUF", "CC_TOBUF", "GPIO")},
+    **{name: ("clock_buffer", "BUFG") for name in ("CC_BUFG", "GLBOUT")},
+    **{name: ("pll", "PLL") for name in ("CC_PLL", "PLL")},
+}
+
 # GOWIN EDA's place-and-route report (Resource Usage Summary). "Logic" counts LUT4 sites (LUTs, ALUs and ROM16s
 # together); a CLS is a slice of two of them.
 GOWIN_EDA: dict[str, ClassUnit] = {
@@ -332,6 +373,11 @@ DIES: dict[str, dict[ClassUnit, int]] = {
                  ("bram", "bit"): 46 * 18432, ("lutram", "bit"): 41472, ("dsp", "MULT18X18"): 48, ("pll", "PLL"): 2},
     "GW1NR-9": {("logic", "LUT4"): 8640, ("ff", "FF"): 6480, ("carry", "ALU"): 6480, ("bram", "BSRAM"): 26,
                 ("bram", "bit"): 26 * 18432, ("lutram", "bit"): 17280, ("dsp", "MULT18X18"): 20, ("pll", "PLL"): 2},
+    # CrossLink-NX family data sheet (LIFCL-40): 84 EBR of 18 Kbit, 2 LRAM of 512 Kbit, 3 PLLs; its "logic cells"
+    # are not LUT4 sites, so the LUT4 capacity is nextpnr's. GateMate CCGM1A1 data sheet: 32 blocks of 40 Kbit, each
+    # two 20-Kbit halves, and 4 PLLs.
+    "LIFCL-40": {("bram", "EBR"): 84, ("bram", "bit"): 84 * 18432, ("bram", "LRAM"): 2, ("pll", "PLL"): 3},
+    "CCGM1A1": {("bram", "RAM_HALF"): 64, ("bram", "RAM40K"): 32, ("bram", "bit"): 32 * 40960, ("pll", "PLL"): 4},
     # MachXO2 family data sheet, table 1-1; an EBR is a 9-Kbit block (not the ECP5's 18-Kbit DP16KD).
     "LCMXO2-4000HC": {("logic", "LUT4"): 4320, ("ff", "FF"): 4320, ("logic", "SLICE"): 2160, ("bram", "EBR9K"): 10,
                       ("pll", "PLL"): 2},
@@ -376,6 +422,8 @@ FAMILY_OF_DIE = [
     (re.compile(r"^XC6S"), "Spartan-6"),
     (re.compile(r"^XC3S\d+E$"), "Spartan-3E"),
     (re.compile(r"^GW"), "Gowin"),
+    (re.compile(r"^LIFCL"), "Nexus"),
+    (re.compile(r"^CCGM"), "GateMate"),
 ]
 PART_PATTERNS = [
     # LFE5U-85F-6BG381C, LFE5UM-45F-8BG381C, LFE5UM5G-85F-8BG381I: the M/5G variants share the die's fabric.
@@ -390,6 +438,8 @@ PART_PATTERNS = [
     re.compile(r"^(?P<die>10CL\d{3})[YZ](?P<package>[EFMU]\d+)[CIA]\d+G?$", re.I),
     # GW2AR-LV18QN88C8/I7: die GW2AR-18 (the voltage letters and the grades are not the die's)
     re.compile(r"^(?P<die>GW\d[A-Z]+)-[A-Z]{2}(?P<gowin_size>\d+)(?P<package>[A-Z]+\d+)[A-Z]*\d(?:/I\d)?$", re.I),
+    re.compile(r"^(?P<die>LIFCL-\d+)(?:-\d(?P<package>[A-Z]+\d+)[CI]?(?:ES)?)?$", re.I),  # LIFCL-40-9BG400C
+    re.compile(r"^(?P<die>CCGM1A\d+)$", re.I),  # CCGM1A1: no package in the name nextpnr takes
 ]
 
 

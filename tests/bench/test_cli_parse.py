@@ -89,7 +89,7 @@ def test_a_missing_file_is_named_in_plain_words(tmp_path: Path) -> None:
 
 def test_the_project_parses_every_report_its_own_builds_leave(tmp_path: Path) -> None:
     """After a run, `robobench parse` of whole build directories (a leaf core's synthesis-only builds and the LED
-    demo on the three boards) exits 0 and gives each figure once, with the tool names, versions and counts of the
+    demo on the five boards) exits 0 and gives each figure once, with the tool names, versions and counts of the
     run's own results; a yosys log named on its own gives the same counts as yosys' stat JSON."""
     built = subprocess.run([sys.executable, "-m", "robobench.cli", "run", "--core", "pwm", "--core", "pwm_leds",
                             "--rebuild", "--reports", str(tmp_path), "--store", str(tmp_path / "store.csv")],
@@ -99,7 +99,7 @@ def test_the_project_parses_every_report_its_own_builds_leave(tmp_path: Path) ->
                                                             "fpga-robotics_demo_pwm_leds_1.0.0")]
     said = robobench("parse", *map(str, directories), "--json")
     assert said.returncode == 0, said.stderr
-    assert said.stderr.startswith("passed over 5 files that are not reports"), said.stderr  # fusesoc's run logs
+    assert said.stderr.startswith("passed over 7 files that are not reports"), said.stderr  # fusesoc's run logs
     records = [json.loads(line) for line in said.stdout.splitlines()]
 
     def figures(rows: list[dict]) -> list[tuple]:
@@ -110,8 +110,8 @@ def test_the_project_parses_every_report_its_own_builds_leave(tmp_path: Path) ->
     ran = [{k: None if blank(v) else v for k, v in row.items()}
            for row in read_table(tmp_path / "results.csv", RESULTS).to_dict("records")]
     assert figures(records) == figures(ran), "each figure once, named and counted as the run did"
-    for work in [d / t for d in directories for t in ("synth_ecp5", "synth_ice40", "ulx3s", "alhambra2", "tangnano20k")
-                 if (d / t).is_dir()]:
+    boards = ("synth_ecp5", "synth_ice40", "ulx3s", "alhambra2", "tangnano20k", "crosslink_nx_evn", "gatemate")
+    for work in [d / t for d in directories for t in boards if (d / t).is_dir()]:
         log = robobench("parse", str(work / "yosys.log"), "--json")
         from_log = {(r["native_name"], r["used"]) for r in map(json.loads, log.stdout.splitlines())}
         from_json = {(r["native_name"], r["used"]) for r in records

@@ -44,7 +44,11 @@ def result(results: pd.DataFrame, target: str, tool: str, native_name: str) -> p
 def test_each_family_counts_in_its_own_unit(table: pd.DataFrame, results: pd.DataFrame) -> None:
     for family, target, tool, native, unit in (("ECP5", "ulx3s_vga", "nextpnr-ecp5", "TRELLIS_COMB", "LUT4"),
                                                ("iCE40", "alhambra2", "nextpnr-ice40", "ICESTORM_LC", "LC"),
-                                               ("Gowin", "tangnano20k", "nextpnr-himbaechel-gowin", "LUT4", "LUT4")):
+                                               ("Gowin", "tangnano20k", "nextpnr-himbaechel-gowin", "LUT4", "LUT4"),
+                                               ("Lattice Nexus", "crosslink_nx_evn", "nextpnr-nexus", "OXIDE_COMB",
+                                                "LUT4"),
+                                               ("GateMate", "gatemate", "nextpnr-himbaechel-gatemate", "CPE_LT",
+                                                "CPE_LT")):
         logic, placed = cell(table, family, "follower_1cam", "logic"), result(results, target, tool, native)
         assert (logic["unit"], logic["used"]) == (unit, placed["used"]), family
         assert logic["percent"] == pytest.approx(100 * placed["used"] / placed["available"], abs=0.01), family
@@ -54,6 +58,12 @@ def test_each_family_counts_in_its_own_unit(table: pd.DataFrame, results: pd.Dat
     assert cell(table, "ECP5", "follower_1cam", "block RAM bits")["used"] == dp16kd * 18 * 1024
     assert cell(table, "Gowin", "follower_1cam", "IO")["used"] == 28, "27 IOB and the SCCB data line's IOBUF"
     assert cell(table, "Gowin", "follower_1cam", "frame")["text"] == "320x240"
+    ebr = cell(table, "Lattice Nexus", "follower_1cam", "block RAM")
+    placed_ebr = result(results, "crosslink_nx_evn", "nextpnr-nexus", "OXIDE_EBR")["used"]
+    assert (ebr["unit"], ebr["used"]) == ("EBR", placed_ebr) and placed_ebr > 0
+    assert ebr["percent"] == pytest.approx(100 * ebr["used"] / 84, abs=0.01), "the LIFCL-40's 84 EBR"
+    halves = cell(table, "GateMate", "follower_1cam", "block RAM bits")
+    assert halves["used"] == cell(table, "GateMate", "follower_1cam", "block RAM")["used"] * 20 * 1024
     assert cell(table, "iCE40", "follower_1cam", "frame")["text"] == "80x60"
 
 
@@ -67,8 +77,7 @@ def test_the_estimate_has_numbers_and_says_it_has_no_timing(table: pd.DataFrame)
 def test_every_empty_cell_says_why_and_every_verdict_is_a_note(table: pd.DataFrame, results: pd.DataFrame) -> None:
     empty = table[table["used"].isna() & table["text"].isna()]
     assert empty["missing"].notna().all()
-    assert set(cell(table, "Lattice Nexus", "follower_1cam", "logic")[["missing"]]) == {
-        "no flow here yet: edalize 0.6.8's nextpnr tool knows no nexus arch"}
+    assert cell(table, "Cyclone 10 LP, estimate", "follower_1cam", "logic")["missing"].startswith("no estimate yet")
     assert cell(table, "Gowin", "follower_2cam", "logic")["missing"] == "no target for this board"
     markdown = render(table, "md", BUILDS)
     # 320x240 x 12 bits is 921,600 bits: 50 blocks of 18 Kbit, the packed buffer's count; the GW2AR-18 has 46

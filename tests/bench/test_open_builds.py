@@ -72,3 +72,42 @@ def test_the_gowin_build_counts_in_the_families_units(tmp_path: Path) -> None:
     synthesized = [r for r in outcome.records if r.tool == "yosys" and r.resource == "ff"]
     assert sum(r.used for r in synthesized) == placed["DFF"].used, "every flip-flop yosys mapped is placed"
     assert {r.family for r in outcome.records} == {"Gowin"}
+
+
+def test_the_nexus_build_routes_and_says_it_stops_there(tmp_path: Path) -> None:
+    """edalize's oxide tool on the LIFCL-40: the launcher repairs yosys' carry-ins for nextpnr-nexus, the routed
+    .fasm is the last file (prjoxide is on no registry), and the counts are the family's: eight LEDs and the clock
+    are nine SEIO33 pins, and every flip-flop yosys mapped is placed."""
+    spec = load_spec(DEMO, "crosslink_nx_evn", build_root=tmp_path)
+    assert (spec.part, spec.family) == ("LIFCL-40-9BG400C", "Nexus")
+    outcome = run_build(spec, tool_environment())
+    assert outcome.returncode == 0, outcome.log.read_text()[-3000:]
+    work = REPOSITORY / spec.work_root
+    assert outcome.bitstream is None and not list(work.glob("*.bit"))
+    assert next(work.glob("*.fasm")).stat().st_size > 10_000
+    placed = {r.native_name: r for r in outcome.records if r.tool == "nextpnr-nexus"}
+    assert (placed["OXIDE_COMB"].resource, placed["OXIDE_COMB"].unit) == ("logic", "LUT4")
+    assert (placed["OXIDE_EBR"].resource, placed["OXIDE_EBR"].available, placed["OXIDE_EBR"].used) == ("bram", 84, 0)
+    assert (placed["SEIO33_CORE"].resource, placed["SEIO33_CORE"].used) == ("io", 9)
+    synthesized = [r for r in outcome.records if r.tool == "yosys" and r.resource == "ff"]
+    assert sum(r.used for r in synthesized) == placed["OXIDE_FF"].used
+    (fmax,) = [r for r in outcome.records if r.resource == "fmax_mhz"]
+    assert fmax.clock == "clk" and fmax.met and fmax.constraint_mhz == 12.0
+    assert {r.family for r in outcome.records} == {"Nexus"}
+
+
+def test_the_gatemate_build_is_placed_by_its_hook(tmp_path: Path) -> None:
+    """edalize's generic yosys flow and the board core's post-build hook, which the launcher completes from the
+    EDAM and runs on the GateMate wheel: pins left to the placer, nine GPIOs, the counts in GateMate's units."""
+    spec = load_spec(DEMO, "gatemate", build_root=tmp_path)
+    assert (spec.part, spec.family, spec.flow) == ("CCGM1A1", "GateMate", "gatemate")
+    outcome = run_build(spec, tool_environment())
+    assert outcome.returncode == 0, outcome.log.read_text()[-3000:]
+    placed = {r.native_name: r for r in outcome.records if r.tool == "nextpnr-himbaechel-gatemate"}
+    assert (placed["CPE_LT"].resource, placed["CPE_LT"].unit) == ("logic", "CPE_LT")
+    assert (placed["RAM_HALF"].resource, placed["RAM_HALF"].available, placed["RAM_HALF"].used) == ("bram", 64, 0)
+    assert (placed["GPIO"].resource, placed["GPIO"].used) == ("io", 9)
+    synthesized = [r for r in outcome.records if r.tool == "yosys" and r.resource == "ff"]
+    assert sum(r.used for r in synthesized) == placed["CPE_FF"].used
+    (fmax,) = [r for r in outcome.records if r.resource == "fmax_mhz"]
+    assert fmax.clock == "clk" and fmax.met and fmax.constraint_mhz == 25.0

@@ -21,7 +21,8 @@ from robobench.toolchain.yosys import STAT_JSON
 TOOLS_FILE = "robobench_tools.json"  # the versions of the tools that built it, as a run records them
 VERDICT_FILE = "robobench_does_not_fit.txt"  # a build that ran out of a resource: the run's verdict, kept
 SHADOWED = {"yosys.log": STAT_JSON, "next.log": NEXTPNR_REPORT}  # text log -> the JSON that holds its figures
-NEXTPNR_OF_FAMILY = {"ECP5": "nextpnr-ecp5", "iCE40": "nextpnr-ice40", "Gowin": "nextpnr-himbaechel-gowin"}
+NEXTPNR_OF_FAMILY = {"ECP5": "nextpnr-ecp5", "iCE40": "nextpnr-ice40", "Gowin": "nextpnr-himbaechel-gowin",
+                     "Nexus": "nextpnr-nexus", "GateMate": "nextpnr-himbaechel-gatemate"}
 ROUTED_SUFFIX = ".routed.json"  # edalize's routed netlist of the Gowin flow
 
 

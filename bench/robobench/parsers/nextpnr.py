@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: MIT
-"""nextpnr (ECP5, iCE40): the ``--report`` JSON and the log.
+"""nextpnr (ECP5, iCE40, Gowin, Nexus, GateMate): the ``--report`` JSON and the log.
 
 The log prints "Device utilisation" (tab-indented ``BEL: used/ available percent%`` lines) and
 "Max frequency for clock" after placement and again after routing: the last of each is final. The final line's
@@ -17,7 +17,7 @@ import re
 from robobench.errors import ParseError
 from robobench.parsers.common import RecordMaker, load_json, note, report_lines, require_complete
 from robobench.records import Record
-from robobench.taxonomy import GOWIN, OPEN_FLOW
+from robobench.taxonomy import GATEMATE, GOWIN, NEXUS, OPEN_FLOW
 
 # nextpnr names a clock by its global net: "$glbnet$clk$TRELLIS_IO_IN", "clk$SB_IO_IN_$glb_clk".
 CLOCK_NET = re.compile(r"^(?:\$glbnet\$)?(?P<name>.+?)(?:\$TRELLIS_IO_IN|\$SB_IO_IN(?:_\$glb_clk)?|\$glb_clk)?$")
@@ -29,8 +29,9 @@ FMAX_LINE = re.compile(r"^(?:Info|Warning|ERROR): Max frequency for clock\s+'(?P
 FINISHED = "Info: Program finished normally."
 ROUTED = "Info: Routing complete."
 VERSION_IN_CREATOR = re.compile(r"\(Version nextpnr-(\S+?)\)")
-NEXTPNR_FAMILY = {"TRELLIS_": "ECP5", "ICESTORM_": "iCE40", "SB_": "iCE40", "MUX2_LUT": "Gowin"}
-BEL_TABLES = {"Gowin": GOWIN}  # else the ECP5 and iCE40 names
+NEXTPNR_FAMILY = {"TRELLIS_": "ECP5", "ICESTORM_": "iCE40", "SB_": "iCE40", "MUX2_LUT": "Gowin", "OXIDE_": "Nexus",
+                  "CPE_": "GateMate"}
+BEL_TABLES = {"Gowin": GOWIN, "Nexus": NEXUS, "GateMate": GATEMATE}  # else the ECP5 and iCE40 names
 
 
 def clock_name(net: str) -> str:

@@ -17,7 +17,16 @@ import re
 from robobench.errors import ParseError
 from robobench.parsers.common import RecordMaker, load_json, report_lines, require_complete
 from robobench.records import Record
-from robobench.taxonomy import GOWIN, GOWIN_FLIP_FLOPS, OPEN_FLOW, YOSYS_INTEL, YOSYS_XC7
+from robobench.taxonomy import (
+    GATEMATE,
+    GOWIN,
+    GOWIN_FLIP_FLOPS,
+    NEXUS,
+    NEXUS_FLIP_FLOPS,
+    OPEN_FLOW,
+    YOSYS_INTEL,
+    YOSYS_XC7,
+)
 
 VERSION = re.compile(r"Yosys (\d+\.\d+(?:\+\d+)?)")
 SECTION = re.compile(r"^\d+(?:\.\d+)*\. \S")
@@ -33,12 +42,17 @@ SKIPPED_CELLS = ("$scopeinfo",)  # bookkeeping for the flattened hierarchy, not 
 
 
 GOWIN_CELLS = ("ALU", "MUX2_LUT5", *GOWIN_FLIP_FLOPS)
+NEXUS_CELLS = ("CCU2", "WIDEFN9", "DP16K", "PDPSC16K", *NEXUS_FLIP_FLOPS)
 XC7_CELLS = ("FDRE", "FDSE", "FDCE", "FDPE", "CARRY4", "RAMB18E1", "RAMB36E1", "MUXF7", "DSP48E1")
 
 
 def family_from_cells(cell_types: list[str]) -> str | None:
     if any(c in GOWIN_CELLS for c in cell_types):  # before ECP5: both have LUT4
         return "Gowin"
+    if any(c in NEXUS_CELLS for c in cell_types):  # before ECP5 too
+        return "Nexus"
+    if any(c.startswith("CC_") for c in cell_types):
+        return "GateMate"
     if any(c in XC7_CELLS for c in cell_types):
         return "Xilinx 7-series"
     if any(c.startswith(("cycloneive_", "dffeas")) for c in cell_types):
@@ -50,7 +64,8 @@ def family_from_cells(cell_types: list[str]) -> str | None:
     return None
 
 
-CELL_TABLES = {"Xilinx 7-series": YOSYS_XC7, "Cyclone IV E": YOSYS_INTEL, "Gowin": GOWIN}  # else ECP5, iCE40
+CELL_TABLES = {"Xilinx 7-series": YOSYS_XC7, "Cyclone IV E": YOSYS_INTEL, "Gowin": GOWIN, "Nexus": NEXUS,
+               "GateMate": GATEMATE}  # else ECP5, iCE40
 
 
 def _records(counts: dict[str, float], path: str, version: str | None, device: str | None,

@@ -7,6 +7,10 @@ edalize's Makefiles call ``$(EDALIZE_LAUNCHER) [env K=V ...] TOOL ARGS...``. Thi
 - ``nextpnr-*``, ``ecppack``, ``icepack``, ...: the ``yowasp-*`` command of the same name, with
   ``--report nextpnr_report.json`` added to nextpnr so every build leaves a machine-readable report;
   ``nextpnr-himbaechel`` runs the wheel of the part's micro-architecture (``--device GW...``: the Gowin one);
+  nextpnr-nexus reads the yosys netlist through :mod:`robobench.toolchain.nexus_netlist`'s one repair;
+  a nextpnr given no ``--json`` (the GateMate post-build hook) is completed from the build's EDAM file;
+- a bitstream packer no registry serves (``prjoxide``): where it is not on PATH either, the build stops after
+  routing with a line that says so, and leaves no bitstream;
 - anything else (verilator, make, vendor tools): run as given, found on PATH.
 
 When ``ROBOBENCH_STAGES`` names a file (``robobench run`` sets it to ``stages.jsonl`` in the build directory),
@@ -19,24 +23,29 @@ from __future__ import annotations
 import json
 import os
 import resource
+import shutil
 import subprocess
 import sys
 import time
 from collections.abc import Sequence
+from pathlib import Path
+
+import yaml
 
 from robobench.errors import RobobenchError
-from robobench.toolchain import yosys
+from robobench.toolchain import nexus_netlist, yosys
 from robobench.toolchain.environment import find_program
 
 YOWASP_TOOLS = frozenset({
-    "nextpnr-ecp5", "nextpnr-ice40", "nextpnr-himbaechel-gowin",
+    "nextpnr-ecp5", "nextpnr-ice40", "nextpnr-nexus", "nextpnr-himbaechel-gowin", "nextpnr-himbaechel-gatemate",
     "ecppack", "ecpbram", "ecppll", "ecpunpack", "ecpmulti",
     "icepack", "icebram", "icepll", "iceunpack", "icemulti",
 })
 # edalize calls every himbaechel micro-architecture nextpnr-himbaechel; the wheel is chosen by the part's prefix.
-HIMBAECHEL_UARCHES = {"GW": "gowin"}
+HIMBAECHEL_UARCHES = {"GW": "gowin", "CCGM": "gatemate"}
 NEXTPNR_REPORT = "nextpnr_report.json"
 NEXTPNR_ROUTED = "nextpnr_routed.json"  # the routed netlist: packed SLICEs (ECP5), clock sources
+UNSERVED_PACKERS = {"prjoxide": "Lattice Nexus"}  # packer -> the family whose bitstream it writes
 STAGES = "stages.jsonl"
 STAGES_VARIABLE = "ROBOBENCH_STAGES"
 
@@ -64,15 +73,36 @@ def himbaechel_build(args: Sequence[str]) -> str:
     return f"nextpnr-himbaechel-{uarch}"
 
 
-def command_for(tool: str, args: Sequence[str]) -> list[str]:
-    """The command line that runs ``tool args`` with the PyPI tools."""
+def from_edam(args: Sequence[str], work_root: Path) -> list[str]:
+    """A nextpnr hook's arguments completed as edalize's nextpnr tool would write them: the log, the device and
+    nextpnr_options of the build's flow options and its yosys netlist, read from the work root's EDAM file."""
+    edams = sorted(work_root.glob("*.eda.yml"))
+    if len(edams) != 1:
+        raise RobobenchError(f"nextpnr without --json in {work_root.resolve()}: expected the one *.eda.yml of a "
+                             f"fusesoc work root, found {len(edams)}")
+    edam = yaml.safe_load(edams[0].read_text())
+    options = edam.get("flow_options") or {}
+    if not options.get("device"):
+        raise RobobenchError(f"{edams[0]}: flow_options has no device for nextpnr --device")
+    log = [] if {"-l", "--log"} & set(args) else ["-l", "next.log"]
+    return [*log, "--device", str(options["device"]), *map(str, options.get("nextpnr_options") or []), *args,
+            "--json", f"{edam['name']}.json"]
+
+
+def command_for(tool: str, args: Sequence[str], work_root: Path = Path(".")) -> list[str]:
+    """The command line that runs ``tool args`` with the PyPI tools, in the build's work root."""
     args = list(args)
+    if tool.startswith("nextpnr-") and "--json" not in args and "--gui" not in args:
+        args = from_edam(args, work_root)
     if tool == "nextpnr-himbaechel":
         tool = himbaechel_build(args)
+    if tool == "nextpnr-nexus" and "--json" in args[:-1]:
+        at = args.index("--json") + 1
+        args[at] = str(nexus_netlist.repaired(work_root / args[at]))
     if tool in YOWASP_TOOLS:
         if tool.startswith("nextpnr-") and "--report" not in args and "--gui" not in args:
             args += ["--report", NEXTPNR_REPORT]
-        if tool in ("nextpnr-ecp5", "nextpnr-ice40") and "--write" not in args and "--gui" not in args:
+        if tool.startswith("nextpnr-") and "--write" not in args and "--gui" not in args:
             args += ["--write", NEXTPNR_ROUTED]
         return [find_program(f"yowasp-{tool}"), *args]
     return [find_program(tool), *args]
@@ -87,8 +117,14 @@ def main(argv: Sequence[str]) -> int:
     tool, args = words[0], words[1:]
     start = time.monotonic()
     try:
-        command = None if tool == "yosys" else command_for(tool, args)
-        status = yosys.run_cli(args, env) if command is None else subprocess.call(command, env=env)
+        if tool in UNSERVED_PACKERS and shutil.which(tool) is None:
+            print(f"robobench: skipped: {tool} not on PATH, and no package registry serves it: this "
+                  f"{UNSERVED_PACKERS[tool]} build stops after routing, without a bitstream", file=sys.stderr)
+            status = 0
+        elif tool == "yosys":
+            status = yosys.run_cli(args, env)
+        else:
+            status = subprocess.call(command_for(tool, args), env=env)
     except RobobenchError as error:
         print(f"robobench: {error}", file=sys.stderr)
         status = 2
