@@ -13,6 +13,7 @@ import pytest
 import yaml
 
 from robobench.cores import REPOSITORY
+from robobench.plan import Job
 
 WORKFLOWS = sorted((REPOSITORY / ".github" / "workflows").glob("*.yml"))
 
@@ -69,6 +70,17 @@ def test_the_nightly_runs_the_suite_with_its_large_settings() -> None:
     assert [step.get("env") for step in suite] == [{"ROBOBENCH_SWEEP": "1", "ROBOBENCH_PROPERTY_EXAMPLES": "500"}]
     readme = (REPOSITORY / "README.md").read_text()
     assert "ROBOBENCH_SWEEP=1" in readme and "ROBOBENCH_PROPERTY_EXAMPLES=500" in readme
+
+
+def test_the_nightly_matrix_reads_only_what_the_plan_gives() -> None:
+    """The open and vendor jobs run over `robobench plan`'s output: every matrix.X they use is a field of its jobs
+    (a renamed field would otherwise leave every job empty at night)."""
+    nightly = yaml.safe_load((REPOSITORY / ".github" / "workflows" / "nightly.yml").read_text())
+    assert any("robobench plan" in step.get("run", "") for step in nightly["jobs"]["plan"]["steps"])
+    fields = set(Job("open-001", "x", ("c",), ("t",), 1, "vivado").as_json())
+    for name in ("open", "vendor"):
+        used = set(re.findall(r"matrix\.(\w+)", yaml.safe_dump(nightly["jobs"][name])))
+        assert used and used <= fields, (name, used - fields)
 
 
 def test_ruff_clean() -> None:

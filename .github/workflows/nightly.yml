@@ -22,28 +22,17 @@ jobs:
       - uses: actions/setup-python@0b93645e9fea7318ecaed2b359559ac225c90a2b # v5.3.0
         with:
           python-version: "3.11"
-      - name: List the builds
+      - name: Plan the jobs (past 256 builds, each job takes whole cores)
         id: matrix
         env:
           # Tools with a self-hosted runner labelled after them, e.g. "vivado quartus" (a repository variable).
           VENDOR_RUNNERS: ${{ vars.VENDOR_RUNNERS }}
         run: |
           python3 -m venv .venv && .venv/bin/pip install -e .
-          .venv/bin/robobench run --list > matrix.json
-          .venv/bin/python - <<'PY' >> "$GITHUB_OUTPUT"
-          import json, os
-          entries = json.load(open("matrix.json"))
-          runners = {"diamondc": "diamond", "vivado": "vivado", "quartus_sh": "quartus"}
-          have = set(os.environ.get("VENDOR_RUNNERS", "").split())
-          open_builds = [e for e in entries if e["program"] is None]
-          vendor = [dict(e, runner=runners[e["program"]]) for e in entries
-                    if e["program"] and runners[e["program"]] in have]
-          print("open=" + json.dumps(open_builds))
-          print("vendor=" + json.dumps(vendor))
-          PY
+          .venv/bin/robobench plan >> "$GITHUB_OUTPUT"
 
   open:
-    name: ${{ matrix.design }} on ${{ matrix.target }}
+    name: ${{ matrix.name }}
     needs: plan
     runs-on: ubuntu-24.04
     timeout-minutes: 60
@@ -65,18 +54,21 @@ jobs:
           key: yowasp-${{ hashFiles('pyproject.toml') }}
       - name: Build
         env:
-          CORE: ${{ matrix.core }}
-          TARGET: ${{ matrix.target }}
+          CORES: ${{ join(matrix.cores, ' ') }}
+          TARGETS: ${{ join(matrix.targets, ' ') }}
         run: |
           python3 -m venv .venv && .venv/bin/pip install -e .
-          .venv/bin/robobench run --core "$CORE" --target "$TARGET" --reports out --store out/store.csv
+          filters=()
+          for core in $CORES; do filters+=(--core "$core"); done
+          for target in $TARGETS; do filters+=(--target "$target"); done
+          .venv/bin/robobench run "${filters[@]}" --reports out --store out/store.csv
       - uses: actions/upload-artifact@65c4c4a1ddee5b72f698fdd19549f0f0fb45cf08 # v4.6.0
         with:
-          name: results-${{ matrix.design }}-${{ matrix.target }}
+          name: results-${{ matrix.id }}
           path: out/results.csv
 
   vendor:
-    name: ${{ matrix.design }} on ${{ matrix.target }} (${{ matrix.runner }})
+    name: ${{ matrix.name }}
     needs: plan
     if: needs.plan.outputs.vendor != '[]'
     runs-on: [self-hosted, "${{ matrix.runner }}"]
@@ -91,14 +83,17 @@ jobs:
           persist-credentials: false
       - name: Build with the vendor tool
         env:
-          CORE: ${{ matrix.core }}
-          TARGET: ${{ matrix.target }}
+          CORES: ${{ join(matrix.cores, ' ') }}
+          TARGETS: ${{ join(matrix.targets, ' ') }}
         run: |
           python3 -m venv .venv && .venv/bin/pip install -e .
-          .venv/bin/robobench run --core "$CORE" --target "$TARGET" --reports out --store out/store.csv
+          filters=()
+          for core in $CORES; do filters+=(--core "$core"); done
+          for target in $TARGETS; do filters+=(--target "$target"); done
+          .venv/bin/robobench run "${filters[@]}" --reports out --store out/store.csv
       - uses: actions/upload-artifact@65c4c4a1ddee5b72f698fdd19549f0f0fb45cf08 # v4.6.0
         with:
-          name: results-${{ matrix.design }}-${{ matrix.target }}
+          name: results-${{ matrix.id }}
           path: out/results.csv
 
   suite:

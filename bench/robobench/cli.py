@@ -30,7 +30,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from robobench import imports, matrix, pipeline, regress
+from robobench import imports, matrix, pipeline, plan, regress
 from robobench.cores import REPOSITORY
 from robobench.errors import RobobenchError
 from robobench.goals import write_goals
@@ -80,6 +80,13 @@ def command_run(args: argparse.Namespace) -> int:
           f"added {len(done.rows)} rows to {args.store}",
           file=sys.stderr if args.json else sys.stdout)  # with --json, stdout is JSON lines only
     return 1 if done.failed else 0
+
+
+def command_plan(args: argparse.Namespace) -> int:
+    planned = plan.nightly_plan(matrix.select(), set(args.vendor_runners.split()), args.limit)
+    for name, jobs in planned.items():  # GITHUB_OUTPUT lines: name=JSON
+        print(f"{name}=" + json.dumps([job.as_json() for job in jobs]))
+    return 0
 
 
 def command_regress(args: argparse.Namespace) -> int:
@@ -227,6 +234,14 @@ def parser() -> argparse.ArgumentParser:
     run.add_argument("--json", action="store_true", help="report each finished build as a JSON line (for machines)")
     run.add_argument("-j", "--jobs", type=int, default=os.cpu_count() or 1, help="builds in parallel")
     run.set_defaults(func=command_run)
+
+    planning = commands.add_parser("plan", help="the nightly's matrix jobs, as GITHUB_OUTPUT lines open=JSON and "
+                                                "vendor=JSON (jobs take whole cores past --limit builds)")
+    planning.add_argument("--limit", type=int, default=plan.MATRIX_LIMIT,
+                          help=f"jobs per matrix at most (default {plan.MATRIX_LIMIT}, GitHub Actions' limit)")
+    planning.add_argument("--vendor-runners", default=os.environ.get("VENDOR_RUNNERS", ""),
+                          help="the self-hosted runners' labels, e.g. \"vivado quartus\" (default: $VENDOR_RUNNERS)")
+    planning.set_defaults(func=command_plan)
 
     parse = commands.add_parser("parse", parents=[reading], help="read tool reports into records")
     parse.add_argument("--json", action="store_true", help="one JSON object per record and line")
