@@ -131,6 +131,15 @@ def built(line: str, work: Path, *names: str) -> Callable[[Path], None]:
     return check
 
 
+def routed_only(line: str, work: Path, routed: str) -> Callable[[Path], None]:
+    """A Nexus or GateMate build: it succeeds with the routed design and its reports, and no bitstream."""
+    def check(_: Path) -> None:
+        succeeds(line)
+        _files_in(work, routed, *BOARD_REPORTS)
+        assert not [*work.glob("*.bit"), *work.glob("*.cfg.bit")], "no packer: no bitstream"
+    return check
+
+
 def programs_no_board(line: str, board: str) -> Callable[[Path], None]:
     """A programming command on this machine, which has no board: it builds, runs openFPGALoader and ends in the
     one line the README promises (or, without libftdi1, the line that says how to install it)."""
@@ -206,6 +215,16 @@ COMMANDS: dict[str, Callable[[Path], None]] = {
               "nextpnr_report.json", "*.routed.json"),
         built(".venv/bin/fusesoc run --setup --build --target tangnano20k fpga-robotics:demo:pwm_leds",
               DEMO / "tangnano20k", "*.fs", "next.log", "nextpnr_report.json", "*.routed.json")),
+    ".venv/bin/fusesoc run --target crosslink_nx_evn fpga-robotics:apps:follower_1cam": app_bitstream(
+        routed_only(".venv/bin/fusesoc run --target crosslink_nx_evn fpga-robotics:apps:follower_1cam",
+                    APPS / "fpga-robotics_apps_follower_1cam_1.0.0" / "crosslink_nx_evn", "*.fasm"),
+        routed_only(".venv/bin/fusesoc run --target crosslink_nx_evn fpga-robotics:demo:pwm_leds",
+                    DEMO / "crosslink_nx_evn", "*.fasm")),
+    ".venv/bin/fusesoc run --target gatemate fpga-robotics:apps:self_balancing": app_bitstream(
+        routed_only(".venv/bin/fusesoc run --target gatemate fpga-robotics:apps:self_balancing",
+                    APPS / "fpga-robotics_apps_self_balancing_1.0.0" / "gatemate", "nextpnr_routed.json"),
+        routed_only(".venv/bin/fusesoc run --target gatemate fpga-robotics:demo:pwm_leds", DEMO / "gatemate",
+                    "nextpnr_routed.json")),
 }
 
 

@@ -12,7 +12,7 @@ build that did not fit say so in a footnote; so does every other build of the fa
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 import pandas as pd
@@ -42,6 +42,13 @@ NUMBER = 5
 TITLE = "Each app on each device family, open tools, the family's own units (beyond the paper)"
 
 
+# Measured with the targets in place (yosys 0.70, the YoWASP nextpnr 0.11): with yosys' CC_MULT the follower fails to
+# route ("CPE.D1_11_int"); without it the one-camera follower routes and then traps (a stack overflow of the wasm
+# build), and the two-camera one cannot route a camera clock ("LES.CLOCK1_n" to "CPE.CLK_int").
+GATEMATE_CAMERAS = ("no target: nextpnr-himbaechel-gatemate 0.11 (YoWASP) fails on the camera apps, routing or "
+                    "after it (README)")
+
+
 @dataclass(frozen=True)
 class Family:
     """A family's line of builds: the board it is built for, what reads its counts, and its units."""
@@ -54,6 +61,7 @@ class Family:
     block: str                  # its block RAM unit
     block_bits: int             # the bits one block holds
     why_not: str = ""           # why nothing is built here yet, for a family without a flow
+    apps_not_built: dict[str, str] = field(default_factory=dict)  # app -> why it has no target on this board
 
 
 FAMILIES = (
@@ -65,8 +73,9 @@ FAMILIES = (
            "nextpnr-himbaechel-gowin", "LUT4", "BSRAM", 18432),
     Family("Lattice Nexus", "CrossLink-NX EVN, LIFCL-40, yosys + nextpnr-nexus (VGA screen; routed, no packer)",
            "crosslink_nx_evn", "nextpnr-nexus", "LUT4", "EBR", 18432),
-    Family("GateMate", "CCGM1A1, yosys + nextpnr-himbaechel-gatemate (VGA screen, pins left to the placer; routed, "
-           "no packer)", "gatemate", "nextpnr-himbaechel-gatemate", "CPE_LT", "RAM_HALF", 20480),
+    Family("GateMate", "CCGM1A1, yosys + nextpnr-himbaechel-gatemate (pins left to the placer; routed, no packer)",
+           "gatemate", "nextpnr-himbaechel-gatemate", "CPE_LT", "RAM_HALF", 20480,
+           apps_not_built=dict.fromkeys(("follower_1cam", "follower_2cam", "tracker_3cam"), GATEMATE_CAMERAS)),
     Family("Xilinx 7-series, estimate", "Nexys4 DDR, XC7A100T, yosys synth_xilinx (synthesis only, not placed)",
            "nexys4ddr_yosys", "yosys", "LUT6", "RAMB36 tile", 36864),
     Family("Cyclone 10 LP, estimate", "10CL080, yosys synth_intel", "", "yosys", "LE", "M9K", 9216,
@@ -142,7 +151,8 @@ def long_table(results: pd.DataFrame, builds: pd.DataFrame | None = None) -> pd.
                 else results.iloc[0:0]
             missing = None
             if built.empty:
-                missing = (family.why_not or reasons.get((app, family.target, "yosys+nextpnr"))
+                missing = (family.why_not or family.apps_not_built.get(app)
+                           or reasons.get((app, family.target, "yosys+nextpnr"))
                            or reasons.get((app, family.target, "yosys-xc7")) or "no target for this board")
             device = str(built["device"].dropna().iloc[0]) if len(built) and built["device"].notna().any() else None
             blocks = None if built.empty else _block_ram(family)(built)

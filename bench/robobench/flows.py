@@ -90,6 +90,7 @@ class Flow:
     arches: tuple[str, ...] = ()  # edalize's generic flow with yosys: only for these synthesis arches
     label: str = ""              # how a table names its numbers, where the toolchain's name is not enough
     programs: bool = False       # its run stage programs a board (openFPGALoader): a build stops before it
+    unserved_packer: str | None = None  # the bitstream packer no package registry serves: a build ends routed
 
     @property
     def edalize_name(self) -> str:
@@ -115,10 +116,11 @@ FLOWS = (
     # Lattice Nexus through edalize's oxide tool; prjoxide (its packer) is on no registry: the launcher says so and
     # the build ends at the routed .fasm. GateMate through edalize's generic yosys flow, placed and routed by a
     # post-build hook (targets/gatemate): edalize's own gatemate tool runs the vendor's p_r.
-    Flow("oxide", OPEN_TOOLCHAIN, _vendor_option("device"), nextpnr="nextpnr-nexus",
-         report_tools=("yosys", "nextpnr-nexus")),
+    Flow("oxide", OPEN_TOOLCHAIN, _vendor_option("device"), nextpnr="nextpnr-nexus", bitstream=".bit",
+         report_tools=("yosys", "nextpnr-nexus"), unserved_packer="prjoxide"),
     Flow("gatemate", OPEN_TOOLCHAIN, _vendor_option("device"), nextpnr="nextpnr-himbaechel-gatemate",
-         report_tools=("yosys", "nextpnr-himbaechel-gatemate"), tool="yosys", edalize="generic", arches=("gatemate",)),
+         report_tools=("yosys", "nextpnr-himbaechel-gatemate"), tool="yosys", edalize="generic", arches=("gatemate",),
+         unserved_packer="gmpack"),
     Flow("yosys", OPEN_TOOLCHAIN, lambda options: None, report_tools=("yosys",), tool="yosys", edalize="generic",
          arches=("ecp5", "ice40")),
     Flow("yosys-xc7", "yosys-xc7", _vendor_option("part"), report_tools=("yosys",), tool="yosys", edalize="generic",

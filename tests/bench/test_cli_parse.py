@@ -89,18 +89,22 @@ def test_a_missing_file_is_named_in_plain_words(tmp_path: Path) -> None:
 
 def test_the_project_parses_every_report_its_own_builds_leave(tmp_path: Path) -> None:
     """After a run, `robobench parse` of whole build directories (a leaf core's synthesis-only builds and the LED
-    demo on the five boards) exits 0 and gives each figure once, with the tool names, versions and counts of the
+    demo on the three first boards) exits 0 and gives each figure once, with the tool names, versions and counts of the
     run's own results; a yosys log named on its own gives the same counts as yosys' stat JSON."""
+    boards = ("synth_ecp5", "synth_ice40", "ulx3s", "alhambra2", "tangnano20k")  # the other boards: test_open_builds
     built = subprocess.run([sys.executable, "-m", "robobench.cli", "run", "--core", "pwm", "--core", "pwm_leds",
-                            "--rebuild", "--reports", str(tmp_path), "--store", str(tmp_path / "store.csv")],
+                            *(word for board in boards for word in ("--target", board)), "--rebuild",
+                            "--reports", str(tmp_path), "--store", str(tmp_path / "store.csv")],
                            capture_output=True, text=True, cwd=REPOSITORY, timeout=600)
     assert built.returncode == 0, built.stdout + built.stderr
     directories = [REPOSITORY / "build" / name for name in ("fpga-robotics_io_pwm_1.0.0",
                                                             "fpga-robotics_demo_pwm_leds_1.0.0")]
     said = robobench("parse", *map(str, directories), "--json")
     assert said.returncode == 0, said.stderr
-    assert said.stderr.startswith("passed over 7 files that are not reports"), said.stderr  # fusesoc's run logs
-    records = [json.loads(line) for line in said.stdout.splitlines()]
+    run_logs = sum(1 for directory in directories for _ in directory.glob("*.log"))  # fusesoc's, one a build
+    assert said.stderr.startswith(f"passed over {run_logs} files that are not reports"), said.stderr
+    records = [json.loads(line) for line in said.stdout.splitlines() if Path(json.loads(line)["file"]).parent.name
+               in boards]  # builds of other targets (the full run's) may sit beside them
 
     def figures(rows: list[dict]) -> list[tuple]:
         return sorted((Path(r["file"]).parent.name, r["tool"], r["tool_version"] or "", r["native_name"],
@@ -110,7 +114,6 @@ def test_the_project_parses_every_report_its_own_builds_leave(tmp_path: Path) ->
     ran = [{k: None if blank(v) else v for k, v in row.items()}
            for row in read_table(tmp_path / "results.csv", RESULTS).to_dict("records")]
     assert figures(records) == figures(ran), "each figure once, named and counted as the run did"
-    boards = ("synth_ecp5", "synth_ice40", "ulx3s", "alhambra2", "tangnano20k", "crosslink_nx_evn", "gatemate")
     for work in [d / t for d in directories for t in boards if (d / t).is_dir()]:
         log = robobench("parse", str(work / "yosys.log"), "--json")
         from_log = {(r["native_name"], r["used"]) for r in map(json.loads, log.stdout.splitlines())}

@@ -46,9 +46,7 @@ def test_each_family_counts_in_its_own_unit(table: pd.DataFrame, results: pd.Dat
                                                ("iCE40", "alhambra2", "nextpnr-ice40", "ICESTORM_LC", "LC"),
                                                ("Gowin", "tangnano20k", "nextpnr-himbaechel-gowin", "LUT4", "LUT4"),
                                                ("Lattice Nexus", "crosslink_nx_evn", "nextpnr-nexus", "OXIDE_COMB",
-                                                "LUT4"),
-                                               ("GateMate", "gatemate", "nextpnr-himbaechel-gatemate", "CPE_LT",
-                                                "CPE_LT")):
+                                                "LUT4")):
         logic, placed = cell(table, family, "follower_1cam", "logic"), result(results, target, tool, native)
         assert (logic["unit"], logic["used"]) == (unit, placed["used"]), family
         assert logic["percent"] == pytest.approx(100 * placed["used"] / placed["available"], abs=0.01), family
@@ -62,8 +60,12 @@ def test_each_family_counts_in_its_own_unit(table: pd.DataFrame, results: pd.Dat
     placed_ebr = result(results, "crosslink_nx_evn", "nextpnr-nexus", "OXIDE_EBR")["used"]
     assert (ebr["unit"], ebr["used"]) == ("EBR", placed_ebr) and placed_ebr > 0
     assert ebr["percent"] == pytest.approx(100 * ebr["used"] / 84, abs=0.01), "the LIFCL-40's 84 EBR"
-    halves = cell(table, "GateMate", "follower_1cam", "block RAM bits")
-    assert halves["used"] == cell(table, "GateMate", "follower_1cam", "block RAM")["used"] * 20 * 1024
+    lt = results[(results["design"] == "self_balancing") & (results["target"] == "gatemate")
+                 & (results["native_name"] == "CPE_LT")]
+    gatemate = cell(table, "GateMate", "self_balancing", "logic")
+    assert (gatemate["unit"], gatemate["used"]) == ("CPE_LT", lt["used"].item()) and lt["used"].item() > 0
+    for app in ("follower_1cam", "follower_2cam", "tracker_3cam"):
+        assert cell(table, "GateMate", app, "logic")["missing"].startswith("no target: nextpnr-himbaechel-gatemate")
     assert cell(table, "iCE40", "follower_1cam", "frame")["text"] == "80x60"
 
 

@@ -11,6 +11,7 @@ import pytest
 
 from robobench.build import load_spec, run_build
 from robobench.cores import REPOSITORY
+from robobench.progress import describe
 from robobench.toolchain import tool_environment
 
 DEMO = "fpga-robotics:demo:pwm_leds"
@@ -51,11 +52,16 @@ def test_both_yosys_backends_synthesize_the_same_netlist(tmp_path: Path) -> None
     assert module["num_cells_by_type"]["SB_LUT4"] > 0
 
 
-def test_the_gowin_build_counts_in_the_families_units(tmp_path: Path) -> None:
-    """The Tang Nano 20K's GW2AR-18 as its data sheet rates it: 20736 LUT4, 15552 FF, 46 BSRAM; six LEDs and the
-    clock are its seven IOBs, and the clock nextpnr names by an inner net is the design's clk port."""
-    spec = load_spec(DEMO, "tangnano20k", build_root=tmp_path)
-    assert spec.part == "GW2AR-LV18QN88C8/I7"
+@pytest.mark.parametrize(("target", "part", "lut4", "ff", "bsram"), [
+    ("tangnano20k", "GW2AR-LV18QN88C8/I7", 20736, 15552, 46),
+    ("tangnano9k", "GW1NR-LV9QN88PC6/I5", 8640, 6480, 26),
+])
+def test_the_gowin_build_counts_in_the_families_units(target: str, part: str, lut4: int, ff: int, bsram: int,
+                                                      tmp_path: Path) -> None:
+    """The Tang Nano 20K's GW2AR-18 and the Tang Nano 9K's GW1NR-9 as their data sheets rate them; six LEDs and the
+    clock are seven IOBs, and the clock nextpnr names by an inner net is the design's clk port."""
+    spec = load_spec(DEMO, target, build_root=tmp_path)
+    assert spec.part == part
     outcome = run_build(spec, tool_environment())
     assert outcome.returncode == 0, outcome.log.read_text()[-3000:]
     assert outcome.bitstream is not None and outcome.bitstream.suffix == ".fs"
@@ -63,10 +69,10 @@ def test_the_gowin_build_counts_in_the_families_units(tmp_path: Path) -> None:
     (fmax,) = [r for r in outcome.records if r.resource == "fmax_mhz"]
     assert fmax.clock == "clk" and fmax.met
     placed = {r.native_name: r for r in outcome.records if r.tool == "nextpnr-himbaechel-gowin"}
-    assert (placed["LUT4"].resource, placed["LUT4"].unit, placed["LUT4"].available) == ("logic", "LUT4", 20736)
-    assert (placed["DFF"].resource, placed["DFF"].unit, placed["DFF"].available) == ("ff", "FF", 15552)
+    assert (placed["LUT4"].resource, placed["LUT4"].unit, placed["LUT4"].available) == ("logic", "LUT4", lut4)
+    assert (placed["DFF"].resource, placed["DFF"].unit, placed["DFF"].available) == ("ff", "FF", ff)
     assert (placed["BSRAM"].resource, placed["BSRAM"].unit, placed["BSRAM"].used) == ("bram", "BSRAM", 0)
-    assert placed["BSRAM"].available == 46 and placed["BSRAM"].capacity_source == "rated"
+    assert placed["BSRAM"].available == bsram and placed["BSRAM"].capacity_source == "rated"
     assert (placed["IOB"].resource, placed["IOB"].used) == ("io", 7)
     assert (placed["ALU"].resource, placed["ALU"].unit) == ("carry", "ALU")
     synthesized = [r for r in outcome.records if r.tool == "yosys" and r.resource == "ff"]
@@ -84,6 +90,7 @@ def test_the_nexus_build_routes_and_says_it_stops_there(tmp_path: Path) -> None:
     assert outcome.returncode == 0, outcome.log.read_text()[-3000:]
     work = REPOSITORY / spec.work_root
     assert outcome.bitstream is None and not list(work.glob("*.bit"))
+    assert describe(outcome).endswith("(LIFCL-40-9BG400C): routed, no bitstream (prjoxide is on no package registry)")
     assert next(work.glob("*.fasm")).stat().st_size > 10_000
     placed = {r.native_name: r for r in outcome.records if r.tool == "nextpnr-nexus"}
     assert (placed["OXIDE_COMB"].resource, placed["OXIDE_COMB"].unit) == ("logic", "LUT4")
