@@ -78,14 +78,16 @@ FAMILIES = (
            apps_not_built=dict.fromkeys(("follower_1cam", "follower_2cam", "tracker_3cam"), GATEMATE_CAMERAS)),
     Family("Xilinx 7-series, estimate", "Nexys4 DDR, XC7A100T, yosys synth_xilinx (synthesis only, not placed)",
            "nexys4ddr_yosys", "yosys", "LUT6", "RAMB36 tile", 36864),
-    Family("Cyclone 10 LP, estimate", "10CL080, yosys synth_intel", "", "yosys", "LE", "M9K", 9216,
-           "no estimate yet: yosys 0.70's synth_intel maps no block RAM for cyclone10lp, and its cycloneive M9K "
-           "techmap stops on the apps' frame buffers"),
+    Family("Cyclone 10 LP, estimate", "10CL080, yosys synth_intel, M9K blocks by yosys' rules (synthesis only, "
+           "not placed)", "c10lp_yosys", "yosys", "LE", "M9K", 9216),
 )
 
 
 def _block_ram(family: Family) -> Selector:
-    return xc7_block_ram_tiles if family.tool == "yosys" else first_count(family.tool, "bram", family.block)
+    if family.block == "RAMB36 tile":  # yosys' RAMB18 and RAMB36 cells as Vivado's tiles
+        return xc7_block_ram_tiles
+    return summed("yosys", family.block, ("bram",)) if family.tool == "yosys" else first_count(
+        family.tool, "bram", family.block)
 
 
 def _logic(family: Family) -> Selector:
@@ -153,7 +155,8 @@ def long_table(results: pd.DataFrame, builds: pd.DataFrame | None = None) -> pd.
             if built.empty:
                 missing = (family.why_not or family.apps_not_built.get(app)
                            or reasons.get((app, family.target, "yosys+nextpnr"))
-                           or reasons.get((app, family.target, "yosys-xc7")) or "no target for this board")
+                           or reasons.get((app, family.target, "yosys-xc7"))
+                           or reasons.get((app, family.target, "yosys-intel")) or "no target for this board")
             device = str(built["device"].dropna().iloc[0]) if len(built) and built["device"].notna().any() else None
             blocks = None if built.empty else _block_ram(family)(built)
             values = {"logic": None if built.empty else _logic(family)(built),

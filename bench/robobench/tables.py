@@ -140,6 +140,7 @@ def _both(target: str, toolchain: str, prefix: str = "", paper: str | None = Non
 
 
 ESTIMATE = "yosys-xc7 estimate, "
+INTEL_ESTIMATE = "yosys-intel estimate, "
 
 
 TABLES = (
@@ -169,11 +170,18 @@ TABLES = (
                                                       "yosys-xc7": xc7_block_ram_tiles}),
                Resource("Bonded IOB", "IOB", {"vivado": first_count("vivado", "io", "IOB"),
                                               "yosys-xc7": summed("yosys", "IOB", ("io",))}))),
-    TableSpec(4, "Quartus on the Cyclone 10 LP 10CL080YF484I7G", "quartus",
-              (Board("Cyclone 10 LP", _both("c10lp", "quartus")),),
-              (Resource("Memory bits", "bits", first_count("quartus", "bram", "bit")),
-               Resource("Logic elements", "LE", first_count("quartus", "logic", "LE")),
-               Resource("IO pins", "pins", first_count("quartus", "io", "pin")))),
+    TableSpec(4, "Quartus on the Cyclone 10 LP 10CL080YF484I7G, beside yosys' estimate", "quartus",
+              (Board("Cyclone 10 LP", (*_both("c10lp_yosys", "yosys-intel", INTEL_ESTIMATE),
+                                       *_both("c10lp", "quartus", "Quartus, "))),),
+              # yosys' M9K cells say how many blocks, not how many of their bits hold data: the estimate has no
+              # memory bits, Quartus both; the paper printed only the bits.
+              (Resource("Memory bits", "bits", {"quartus": first_count("quartus", "bram", "bit")}),
+               Resource("M9K blocks", "M9K", {"quartus": first_count("quartus", "bram", "M9K"),
+                                              "yosys-intel": summed("yosys", "M9K", ("bram",))}),
+               Resource("Logic elements", "LE", {"quartus": first_count("quartus", "logic", "LE"),
+                                                 "yosys-intel": summed("yosys", "LE", ("logic",))}),
+               Resource("IO pins", "pins", {"quartus": first_count("quartus", "io", "pin"),
+                                            "yosys-intel": summed("yosys", "pin", ("io",))}))),
 )
 
 

@@ -84,6 +84,8 @@ YOSYS_INTEL: dict[str, ClassUnit] = {
     "cycloneive_lcell_comb": ("logic", "LE"),
     "dffeas": ("ff", "FF"),
     "altsyncram": ("bram", "M9K"),
+    # yosys' own M9K matches (brams_m9k.txt), left unmapped by the estimate's synthesis: one block each
+    "$__M9K_ALTSYNCRAM_SINGLEPORT_FULL": ("bram", "M9K"),
     "cycloneive_io_ibuf": ("io", "pin"),
     "cycloneive_io_obuf": ("io", "pin"),
     "cycloneive_pll": ("pll", "PLL"),

@@ -69,17 +69,28 @@ def test_each_family_counts_in_its_own_unit(table: pd.DataFrame, results: pd.Dat
     assert cell(table, "iCE40", "follower_1cam", "frame")["text"] == "80x60"
 
 
-def test_the_estimate_has_numbers_and_says_it_has_no_timing(table: pd.DataFrame) -> None:
-    estimate = table[(table["family"] == "Xilinx 7-series, estimate") & (table["app"] != "self_balancing")]
+@pytest.mark.parametrize("family", ["Xilinx 7-series, estimate", "Cyclone 10 LP, estimate"])
+def test_the_estimate_has_numbers_and_says_it_has_no_timing(table: pd.DataFrame, family: str) -> None:
+    estimate = table[(table["family"] == family) & (table["app"] != "self_balancing")]
     counted = estimate[estimate["resource"] != "Fmax"]
     assert counted["missing"].isna().all() and (counted["used"].notna() | counted["text"].notna()).all()
     assert set(estimate[estimate["resource"] == "Fmax"]["missing"]) == {"synthesis only: no timing"}
 
 
+def test_the_intel_estimate_counts_yosys_m9k_blocks(table: pd.DataFrame, results: pd.DataFrame) -> None:
+    """Each M9K block yosys matched is one block of 9 Kbit, against the 10CL080's 305."""
+    m9k = results[(results["design"] == "follower_1cam") & (results["target"] == "c10lp_yosys")
+                  & (results["native_name"] == "$__M9K_ALTSYNCRAM_SINGLEPORT_FULL")]["used"].item()
+    blocks = cell(table, "Cyclone 10 LP, estimate", "follower_1cam", "block RAM")
+    assert (blocks["unit"], blocks["used"]) == ("M9K", m9k) and blocks["percent"] == pytest.approx(100 * m9k / 305,
+                                                                                                  abs=0.01)
+    assert cell(table, "Cyclone 10 LP, estimate", "follower_1cam", "block RAM bits")["used"] == m9k * 9216
+
+
 def test_every_empty_cell_says_why_and_every_verdict_is_a_note(table: pd.DataFrame, results: pd.DataFrame) -> None:
     empty = table[table["used"].isna() & table["text"].isna()]
     assert empty["missing"].notna().all()
-    assert cell(table, "Cyclone 10 LP, estimate", "follower_1cam", "logic")["missing"].startswith("no estimate yet")
+    assert cell(table, "Cyclone 10 LP, estimate", "self_balancing", "logic")["missing"] == "no target for this board"
     assert cell(table, "Gowin", "follower_2cam", "logic")["missing"] == "no target for this board"
     markdown = render(table, "md", BUILDS)
     # 320x240 x 12 bits is 921,600 bits: 50 blocks of 18 Kbit, the packed buffer's count; the GW2AR-18 has 46

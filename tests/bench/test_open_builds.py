@@ -118,3 +118,21 @@ def test_the_gatemate_build_is_placed_by_its_hook(tmp_path: Path) -> None:
     assert sum(r.used for r in synthesized) == placed["CPE_FF"].used
     (fmax,) = [r for r in outcome.records if r.resource == "fmax_mhz"]
     assert fmax.clock == "clk" and fmax.met and fmax.constraint_mhz == 25.0
+
+
+def test_the_intel_estimate_counts_m9k_blocks_no_fewer_than_the_frame_needs(tmp_path: Path) -> None:
+    """yosys synth_intel for the Cyclone 10 LP's fabric, memories matched to M9K blocks by yosys' rules: the
+    one-camera follower keeps 320 x 240 pixels of 12 bits, three a 36-bit word, 921600 bits: at least 100 blocks
+    of 9216 bits. Logic elements, flip-flops and pins in the family's units, rated against the 10CL080."""
+    spec = load_spec("fpga-robotics:apps:follower_1cam", "c10lp_yosys", build_root=tmp_path)
+    assert (spec.part, spec.family, spec.flow) == ("10CL080YF484I7G", "Cyclone 10 LP", "yosys-intel")
+    outcome = run_build(spec, tool_environment())
+    assert outcome.returncode == 0, outcome.log.read_text()[-3000:]
+    cells = {r.native_name: r for r in outcome.records if r.tool == "yosys" and r.resource != "seconds"}
+    m9k = cells["$__M9K_ALTSYNCRAM_SINGLEPORT_FULL"]
+    assert (m9k.resource, m9k.unit, m9k.available) == ("bram", "M9K", 305) and 100 <= m9k.used <= 110
+    assert (cells["cycloneive_lcell_comb"].resource, cells["cycloneive_lcell_comb"].unit) == ("logic", "LE")
+    assert (cells["dffeas"].resource, cells["dffeas"].used > 0) == ("ff", True)
+    # 14 inputs and 27 outputs; the SCCB data line (inout) stays a tristate cell, not a pin buffer, in yosys' map
+    assert (cells["cycloneive_io_ibuf"].used, cells["cycloneive_io_obuf"].used) == (14, 27)
+    assert cells["cycloneive_io_obuf"].available == 289, "the F484 package's user I/O"

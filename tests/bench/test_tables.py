@@ -110,7 +110,10 @@ def test_every_format_is_written_with_its_reasons_and_checks(results: pd.DataFra
     assert "| 1\u202f843\u202f200 (66 %) | 921\u202f600 (33 %) | 1\u202f267\u202f200 (45 %) |" in \
         (tmp_path / "table4.md").read_text(), "memory bits as integers with thousands separators"
     assert "55.2 %" in table3 and "34.40 %" in table3, "the paper's own precision"
-    assert pd.read_csv(tmp_path / "table4.csv")["published_used"].notna().all()
+    table4 = pd.read_csv(tmp_path / "table4.csv")
+    assert table4[table4["resource"] != "M9K blocks"]["published_used"].notna().all(), "the paper printed no M9K"
+    estimate = table4[table4["toolchain"] == "yosys-intel"]
+    assert set(estimate[estimate["used"].isna()]["resource"]) == {"Memory bits"}, "yosys' M9K cells give no bits"
 
 
 def test_latex_compiles_and_fits_the_page(results: pd.DataFrame, tmp_path: Path) -> None:
