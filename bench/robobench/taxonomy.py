@@ -114,7 +114,8 @@ GOWIN: dict[str, ClassUnit] = {
 
 # Lattice Nexus (CrossLink-NX, Certus-NX), yosys synth_nexus cells and nextpnr-nexus BELs. An OXIDE_COMB is one
 # LUT4 site, as on the ECP5; an EBR is an 18-Kbit block (DP16K and its one-port and pseudo-dual-port shapes), an
-# LRAM a 512-Kbit one. nextpnr counts a multiplier's pieces (MULT9_CORE, PREADD9_CORE, REG18_CORE) as it places them.
+# LRAM a 512-Kbit one. nextpnr places a multiplier as pieces of the DSP slices: the multipliers are the DSP count,
+# their pre-adders, registers and accumulators (PREADD9_CORE, REG18_CORE, ACC54_CORE) parts of the same slices.
 NEXUS_FLIP_FLOPS = tuple(f"{prefix}FD1P3{kind}" for prefix in ("", "I", "O") for kind in ("BX", "DX", "IX", "JX"))
 NEXUS: dict[str, ClassUnit] = {
     "LUT4": ("logic", "LUT4"),
@@ -128,8 +129,8 @@ NEXUS: dict[str, ClassUnit] = {
     **{name: ("lutram", name) for name in ("DPR16X4", "SPR16X4", "RAMW")},
     **{name: ("dsp", name) for name in ("MULT9X9", "MULT18X18", "MULT18X36", "MULT36X36", "MULTPREADD9X9",
                                          "MULTPREADD18X18", "MULTADDSUB18X18", "MULTADDSUB36X36", "MULT9_CORE",
-                                         "MULT18_CORE", "MULT18X36_CORE", "MULT36_CORE", "PREADD9_CORE",
-                                         "REG18_CORE", "ACC54_CORE")},
+                                         "MULT18_CORE", "MULT18X36_CORE", "MULT36_CORE")},
+    **{name: ("other", "DSP part") for name in ("PREADD9_CORE", "REG18_CORE", "ACC54_CORE")},
     **{name: ("io", "IO") for name in ("IB", "OB", "BB", "OBZ", "SEIO33_CORE", "SEIO18_CORE", "DIFFIO18_CORE")},
     **{name: ("other", "IO logic") for name in ("ODDRX1", "IDDRX1", "SIOLOGIC", "IOLOGIC")},
     **{name: ("pll", "PLL") for name in ("PLL", "PLL_CORE")},

@@ -204,6 +204,32 @@ HEADLINES: dict[str, dict] = {
             "LUT4": (1287, 20736), "DFF": (490, 15552), "ALU": (532, 15552), "IOB": (27, 384), "IOBUF": (1, 0),
             "MULT9X9": (2, 96), "BSRAM": (0, 46)},
         fmax={"robot.cam_clk": (167.28, 27.0, True), "robot.cam_pclk": (147.427, 27.0, True)}),
+    # The one-camera follower on the LIFCL-40 (routed by nextpnr-nexus): 50 EBR for the 320x240 frame, the LUT4 sites
+    # nextpnr placed, 11 camera pins in the FMC's 1.8 V banks and 31 others; the log's final figures are the same.
+    "nextpnr/nextpnr-nexus-0.11.1_lifcl40_follower_1cam_report.json": dict(
+        device=None, family="Nexus", counts={
+            "OXIDE_COMB": (2199, 32256), "OXIDE_FF": (745, 32256), "OXIDE_EBR": (50, 84), "SEIO18_CORE": (11, 74),
+            "SEIO33_CORE": (31, 111), "MULT9_CORE": (3, 112), "DCC": (2, 62)},
+        fmax={"camera[0].line.results.dst_clk$glb_clk": (97.847, 25.0, True)}),
+    "nextpnr/nextpnr-nexus-0.11.1_lifcl40_follower_1cam_nextpnr.log": dict(
+        device=None, family="Nexus", counts={"OXIDE_COMB": (2199, 32256), "OXIDE_EBR": (50, 84)},
+        fmax={"camera[0].line.results.dst_clk$glb_clk": (97.85, 25.0, True),
+              "camera[0].line.results.src_clk$glb_clk": (142.33, 25.0, True)}),
+    # The balancer on the GateMate: the report JSON's counts are the final ones, after the CPE repacking; the log's
+    # one utilisation block comes before it (1168 CPE_LT, no adders), read with a note (test below).
+    "nextpnr/nextpnr-himbaechel-gatemate-0.11.1_ccgm1a1_self_balancing_report.json": dict(
+        device=None, family="GateMate", counts={
+            "CPE_LT": (856, 40960), "CPE_FF": (321, 40960), "CPE_ADDF2": (140, 0), "GPIO": (14, 162),
+            "RAM_HALF": (0, 64)},
+        fmax={"angle.clk": (49.164, 25.0, True)}),
+    "nextpnr/nextpnr-himbaechel-gatemate-0.11.1_ccgm1a1_self_balancing_nextpnr.log": dict(
+        device=None, family="GateMate", counts={"CPE_LT": (1168, 40960), "CPE_FF": (321, 40960)},
+        fmax={"angle.clk": (49.16, 25.0, True)}, absent=("CPE_ADDF2",)),
+    # The Cyclone 10 LP estimate's synthesis: yosys' M9K matches left unmapped, one block each.
+    "yosys/yosys0.70_synth_intel_cycloneive_10cl080_follower_1cam_stat.json": dict(
+        device=None, family="Cyclone IV E", version="0.70", counts={
+            "$__M9K_ALTSYNCRAM_SINGLEPORT_FULL": (101, None), "cycloneive_lcell_comb": (1947, None),
+            "dffeas": (724, None), "cycloneive_io_ibuf": (14, None), "cycloneive_io_obuf": (27, None)}),
     # GOWIN EDA 1.9.8.07 on a Tang Nano 9K: "Logic 320/8640" is 297 LUT + 23 ALU + 0 ROM16 sites.
     GOWIN_PNR: dict(
         device="GW1NR-LV9QN88PC6/I5", family="Gowin", version="1.9.8.07", date="2023-11-20T22:45:04", counts={
@@ -239,6 +265,13 @@ def test_headline_numbers(relative: str, fixture_text) -> None:
         record = records[name]
         assert (record.fmax_mhz, record.constraint_mhz, record.met) == (fmax, constraint, met), name
     assert not set(expected.get("absent", ())) & set(records)
+
+
+def test_the_gatemate_log_says_its_utilisation_precedes_the_repacking(fixture_text) -> None:
+    text, path = fixture_text("nextpnr/nextpnr-himbaechel-gatemate-0.11.1_ccgm1a1_self_balancing_nextpnr.log")
+    with pytest.warns(ReportNote, match=r"nextpnr\.log:54: utilisation before the CPE repacking at line 130, the only "
+                                        r"one the log prints: the --report JSON has the final counts"):
+        parse_text(text, path)
 
 
 def test_every_fixture_is_covered(fixture_text) -> None:

@@ -5,6 +5,8 @@ The log prints "Device utilisation" (tab-indented ``BEL: used/ available percent
 "Max frequency for clock" after placement and again after routing: the last of each is final. The final line's
 prefix says how the clock fared, not whether it is a figure: ``Info:`` when met, ``Warning:`` when failed under
 ``--timing-allow-fail``, ``ERROR:`` when failed otherwise (nextpnr's timing log, 0.1 to 0.11).
+GateMate's log prints its one utilisation before the CPEs are repacked after placement (its LUT-tree, adder and
+bridge counts change): it is read with a note, and the report JSON holds the final counts.
 A log without nextpnr's closing "Program finished normally." is read only when it was cut after its last
 figure (its utilisation, and Fmax lines after "Routing complete."), with a note that says so; else it is a cut
 or failed run, refused.
@@ -27,6 +29,7 @@ FMAX_LINE = re.compile(r"^(?:Info|Warning|ERROR): Max frequency for clock\s+'(?P
                        r"(?P<fmax>\d+(?:\.\d+)?) MHz"
                        r" \((?P<verdict>PASS|FAIL) at (?P<constraint>\d+(?:\.\d+)?) MHz\)\s*$")
 FINISHED = "Info: Program finished normally."
+REPACKED = "Info: Repacking CPEs.."  # GateMate, after placement: its CPE counts change
 ROUTED = "Info: Routing complete."
 VERSION_IN_CREATOR = re.compile(r"\(Version nextpnr-(\S+?)\)")
 NEXTPNR_FAMILY = {"TRELLIS_": "ECP5", "ICESTORM_": "iCE40", "SB_": "iCE40", "MUX2_LUT": "Gowin", "OXIDE_": "Nexus",
@@ -218,6 +221,10 @@ def parse_log(text: str, path: str, tool: str = "nextpnr", tool_version: str | N
         note(path, len(lines), f"cut after its last figure (no {FINISHED!r}): read to the Fmax after routing")
         fmax_lines = [(i, match) for i, match in fmax_lines if i > routed]
     family = family_from_bels([b[0] for b in bels])
+    repacked = next((i for i, line in enumerate(lines) if line.strip() == REPACKED and i > starts[-1]), None)
+    if repacked is not None:
+        note(path, starts[-1] + 1, f"utilisation before the CPE repacking at line {repacked + 1}, the only one the "
+                                   "log prints: the --report JSON has the final counts")
     maker = RecordMaker(path, tool, tool_version, device, BEL_TABLES.get(family or "", OPEN_FLOW), family=family,
                         part_given=True)
     records = _utilisation_records(maker, bels)
