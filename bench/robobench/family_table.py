@@ -27,6 +27,7 @@ from robobench.tables import (
     FORMATS,
     HEADINGS,
     TEMPLATES,
+    UNREPORTED,
     Selector,
     build_reasons,
     count_text,
@@ -174,7 +175,7 @@ def long_table(results: pd.DataFrame, builds: pd.DataFrame | None = None) -> pd.
                 value, text = values.get(resource), texts.get(resource)
                 why = missing or (None if value or text else
                                   "synthesis only: no timing" if resource == "Fmax" and family.tool == "yosys"
-                                  else "the build's reports do not print this resource")
+                                  else UNREPORTED)
                 rows.append({"table": NUMBER, "family": family.name, "board": family.board, "app": app,
                              "target": family.target or None, "device": device, "tool": family.tool,
                              "resource": resource, "unit": units[resource], "used": value[0] if value else None,

@@ -228,6 +228,9 @@ def load_mapping(path: Path | None) -> Mapping:
     return Mapping(columns)
 
 
+UNREPORTED = "the build's reports do not print this resource"
+
+
 def _reason(reasons: dict[tuple[str, str, str], str], design: str, target: str, toolchain: str) -> str:
     return reasons.get((design, target, toolchain),
                        "not built: no run or import of it in the store (`robobench run`, or `robobench import` its "
@@ -272,7 +275,7 @@ def long_table(results: pd.DataFrame, spec: TableSpec, published: pd.DataFrame,
                     missing = None
                     if ours is None:
                         missing = (_reason(reasons or {}, column.design, column.target, source.toolchain)
-                                   if built.empty else "the build's reports do not print this resource")
+                                   if built.empty else UNREPORTED)
                     rows.append({
                         "table": spec.number, "board": board.name, "app": app, "resolution": resolution,
                         "resource": resource.name, "unit": resource.unit, "source": source.label,
@@ -345,8 +348,8 @@ def _cells(table: pd.DataFrame, spec: TableSpec, fmt: str, checks: list[str], pa
         return marks[reason]
 
     def measured(row: pd.Series) -> str:
-        if blank(row["used"]):
-            return f"not built ({mark(row['missing'])})"
+        if blank(row["used"]):  # a build that ran but whose reports lack the resource is built: a dash
+            return f"{'—' if row['missing'] == UNREPORTED else 'not built'} ({mark(row['missing'])})"
         text = count_text(row["used"], row["percent"], fmt)
         part = parts.get(row["board"])
         if not blank(row["device"]) and part and not same_part(str(row["device"]).split(", ")[0], part):
