@@ -132,7 +132,8 @@ def built(line: str, work: Path, *names: str) -> Callable[[Path], None]:
 
 
 def routed_only(line: str, work: Path, routed: str) -> Callable[[Path], None]:
-    """A Nexus or GateMate build: it succeeds with the routed design and its reports, and no bitstream."""
+    """A Nexus or GateMate build: it succeeds with the routed design and its reports, and no bitstream (fusesoc
+    names the work root of a target of edalize's older tool API after the tool too: crosslink_nx_evn-oxide)."""
     def check(_: Path) -> None:
         succeeds(line)
         _files_in(work, routed, *BOARD_REPORTS)
@@ -217,9 +218,9 @@ COMMANDS: dict[str, Callable[[Path], None]] = {
               DEMO / "tangnano20k", "*.fs", "next.log", "nextpnr_report.json", "*.routed.json")),
     ".venv/bin/fusesoc run --target crosslink_nx_evn fpga-robotics:apps:follower_1cam": app_bitstream(
         routed_only(".venv/bin/fusesoc run --target crosslink_nx_evn fpga-robotics:apps:follower_1cam",
-                    APPS / "fpga-robotics_apps_follower_1cam_1.0.0" / "crosslink_nx_evn", "*.fasm"),
+                    APPS / "fpga-robotics_apps_follower_1cam_1.0.0" / "crosslink_nx_evn-oxide", "*.fasm"),
         routed_only(".venv/bin/fusesoc run --target crosslink_nx_evn fpga-robotics:demo:pwm_leds",
-                    DEMO / "crosslink_nx_evn", "*.fasm")),
+                    DEMO / "crosslink_nx_evn-oxide", "*.fasm")),
     ".venv/bin/fusesoc run --target gatemate fpga-robotics:apps:self_balancing": app_bitstream(
         routed_only(".venv/bin/fusesoc run --target gatemate fpga-robotics:apps:self_balancing",
                     APPS / "fpga-robotics_apps_self_balancing_1.0.0" / "gatemate", "nextpnr_routed.json"),

@@ -44,9 +44,12 @@ class BuildSpec:
 
     @property
     def work_root(self) -> Path:
-        # fusesoc's own default layout, so a build by hand and one by robobench share a directory.
-        return self.build_root / self.vlnv.sanitized_name / (self.target + "".join(f"_{name}{value}" for name, value
-                                                                                  in self.overrides))
+        # fusesoc's own default layout, so a build by hand and one by robobench share a directory: <target>, or
+        # <target>-<tool> for a target of edalize's older tool API (crosslink_nx_evn-oxide, ulx3s_diamond-diamond).
+        flow = flows.BY_NAME.get(self.flow)
+        tool = f"-{flow.edalize_name}" if flow and flow.tool_api else ""
+        return self.build_root / self.vlnv.sanitized_name / (self.target + tool + "".join(
+            f"_{name}{value}" for name, value in self.overrides))
 
 
 @dataclass

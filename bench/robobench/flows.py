@@ -92,6 +92,7 @@ class Flow:
     label: str = ""              # how a table names its numbers, where the toolchain's name is not enough
     programs: bool = False       # its run stage programs a board (openFPGALoader): a build stops before it
     unserved_packer: str | None = None  # the bitstream packer no package registry serves: a build ends routed
+    tool_api: bool = False       # edalize's older tool API: fusesoc names its work root <target>-<tool>
 
     @property
     def edalize_name(self) -> str:
@@ -118,7 +119,7 @@ FLOWS = (
     # the build ends at the routed .fasm. GateMate through edalize's generic yosys flow, placed and routed by a
     # post-build hook (targets/gatemate): edalize's own gatemate tool runs the vendor's p_r.
     Flow("oxide", OPEN_TOOLCHAIN, _vendor_option("device"), nextpnr="nextpnr-nexus", bitstream=".bit",
-         report_tools=("yosys", "nextpnr-nexus"), unserved_packer="prjoxide"),
+         report_tools=("yosys", "nextpnr-nexus"), unserved_packer="prjoxide", tool_api=True),
     Flow("gatemate", OPEN_TOOLCHAIN, _vendor_option("device"), nextpnr="nextpnr-himbaechel-gatemate",
          report_tools=("yosys", "nextpnr-himbaechel-gatemate"), tool="yosys", edalize="generic", arches=("gatemate",),
          unserved_packer="gmpack"),
@@ -130,8 +131,9 @@ FLOWS = (
          edalize="generic", arches=("intel",),
          label="yosys-intel estimate (yosys synth_intel, M9K blocks by yosys' rules, not Quartus)"),
     Flow("vivado", "vivado", _vendor_option("part"), program="vivado", report_tools=("vivado",)),
-    Flow("diamond", "diamond", _vendor_option("part"), program="diamondc", report_tools=("diamond",)),
-    Flow("quartus", "quartus", _vendor_option("device"), program="quartus_sh", report_tools=("quartus",)),
+    Flow("diamond", "diamond", _vendor_option("part"), program="diamondc", report_tools=("diamond",), tool_api=True),
+    Flow("quartus", "quartus", _vendor_option("device"), program="quartus_sh", report_tools=("quartus",),
+         tool_api=True),
 )
 BY_NAME = {flow.name: flow for flow in FLOWS}
 OPEN_NEXTPNR = tuple(flow.nextpnr for flow in FLOWS if flow.nextpnr)  # each is the PyPI wheel yowasp-<name>

@@ -23,7 +23,7 @@ COMMITTED = read_table(REPOSITORY / "reports" / "results.csv", RESULTS)
     (["--toolchain", "vivdo"], "--toolchain vivdo: no such toolchain; the matrix has diamond, quartus, vivado, "
                                "yosys+nextpnr"),
     (["--family", "ECP6"], "--family ECP6: no such family; the matrix has Artix-7, Cyclone 10 LP, ECP5, "
-                           "Gowin, Zynq-7000, iCE40"),
+                           "GateMate, Gowin, Nexus, Zynq-7000, iCE40"),
     (["--core", "pwmm"], "--core pwmm: no such core; the matrix has "),
     (["--target", "ulx3"], "--target ulx3: no such target; the matrix has "),
     (["--core", "pwm", "--target", "ulx3s"], "no build matches --core pwm --target ulx3s together"),

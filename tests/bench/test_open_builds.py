@@ -86,6 +86,7 @@ def test_the_nexus_build_routes_and_says_it_stops_there(tmp_path: Path) -> None:
     are nine SEIO33 pins, and every flip-flop yosys mapped is placed."""
     spec = load_spec(DEMO, "crosslink_nx_evn", build_root=tmp_path)
     assert (spec.part, spec.family) == ("LIFCL-40-9BG400C", "Nexus")
+    assert spec.work_root.name == "crosslink_nx_evn-oxide", "fusesoc's own name: a build by hand shares it"
     outcome = run_build(spec, tool_environment())
     assert outcome.returncode == 0, outcome.log.read_text()[-3000:]
     work = REPOSITORY / spec.work_root
