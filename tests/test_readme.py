@@ -162,7 +162,8 @@ BOARD_REPORTS = ("yosys.log", "yosys_stat.json", "next.log", "nextpnr_report.jso
 APPS = REPOSITORY / "build"
 # The nightly run (ROBOBENCH_SWEEP=1) runs as written the lines that build the one-camera follower's bitstream
 # (minutes of yosys and nextpnr each: the suite's longest tests); the default run checks each with a smaller input,
-# the same command on the LED demo or the app's --setup, while `robobench run` builds the app for every board.
+# the same command on the LED demo or the app's --setup, while `robobench run` builds the app for every board (the
+# Nexus and GateMate lines' --setup: test_open_builds builds the LED demo on both, routed, every run).
 NIGHTLY = os.environ.get("ROBOBENCH_SWEEP") == "1"
 
 
@@ -219,13 +220,13 @@ COMMANDS: dict[str, Callable[[Path], None]] = {
     ".venv/bin/fusesoc run --target crosslink_nx_evn fpga-robotics:apps:follower_1cam": app_bitstream(
         routed_only(".venv/bin/fusesoc run --target crosslink_nx_evn fpga-robotics:apps:follower_1cam",
                     APPS / "fpga-robotics_apps_follower_1cam_1.0.0" / "crosslink_nx_evn-oxide", "*.fasm"),
-        routed_only(".venv/bin/fusesoc run --target crosslink_nx_evn fpga-robotics:demo:pwm_leds",
-                    DEMO / "crosslink_nx_evn-oxide", "*.fasm")),
+        built(".venv/bin/fusesoc run --setup --target crosslink_nx_evn fpga-robotics:apps:follower_1cam",
+              APPS / "fpga-robotics_apps_follower_1cam_1.0.0" / "crosslink_nx_evn-oxide", "Makefile", "*.eda.yml")),
     ".venv/bin/fusesoc run --target gatemate fpga-robotics:apps:self_balancing": app_bitstream(
         routed_only(".venv/bin/fusesoc run --target gatemate fpga-robotics:apps:self_balancing",
                     APPS / "fpga-robotics_apps_self_balancing_1.0.0" / "gatemate", "nextpnr_routed.json"),
-        routed_only(".venv/bin/fusesoc run --target gatemate fpga-robotics:demo:pwm_leds", DEMO / "gatemate",
-                    "nextpnr_routed.json")),
+        built(".venv/bin/fusesoc run --setup --target gatemate fpga-robotics:apps:self_balancing",
+              APPS / "fpga-robotics_apps_self_balancing_1.0.0" / "gatemate", "Makefile", "*.eda.yml")),
 }
 
 

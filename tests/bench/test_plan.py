@@ -23,7 +23,7 @@ def builds(entries) -> set[tuple[str, str]]:
     return {(e.core_name, e.target) for e in entries}
 
 
-@pytest.mark.parametrize("limit", [256, len(OPEN), len(OPEN) - 1, 7, 1])
+@pytest.mark.parametrize("limit", [len(OPEN), len(OPEN) - 1, 7, 1])  # GitHub's 256 takes them one a job, as len
 def test_each_job_selects_exactly_its_builds_and_the_jobs_cover_the_matrix_once(limit: int) -> None:
     planned = jobs(OPEN, limit)
     assert 1 <= len(planned) <= limit
