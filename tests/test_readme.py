@@ -134,9 +134,8 @@ def built(line: str, work: Path, *names: str) -> Callable[[Path], None]:
 def routed_only(line: str, work: Path, routed: str) -> Callable[[Path], None]:
     """A Nexus or GateMate build: it succeeds with the routed design and its reports, and no bitstream (fusesoc
     names the work root of a target of edalize's older tool API after the tool too: crosslink_nx_evn-oxide)."""
-    def check(_: Path) -> None:
-        succeeds(line)
-        _files_in(work, routed, *BOARD_REPORTS)
+    def check(tmp_path: Path) -> None:
+        built(line, work, routed, *BOARD_REPORTS)(tmp_path)
         assert not [*work.glob("*.bit"), *work.glob("*.cfg.bit")], "no packer: no bitstream"
     return check
 

@@ -145,7 +145,8 @@ ROWS = ("frame", "logic", "flip-flops", "block RAM", "block RAM bits", "DSP", "I
 def long_table(results: pd.DataFrame, builds: pd.DataFrame | None = None) -> pd.DataFrame:
     """One row per family x app x resource: the count (used, percent of the rated part) or its text (DSP,
     Fmax), or why it is empty."""
-    reasons = build_reasons(builds)
+    # why a build of the run has no results, by design and target: a target is built by one toolchain
+    reason_of = {(design, target): why for (design, target, _), why in build_reasons(builds).items()}
     targets = {(entry.design, entry.target) for entry in matrix()}
     rows = []
     for family in FAMILIES:
@@ -154,10 +155,8 @@ def long_table(results: pd.DataFrame, builds: pd.DataFrame | None = None) -> pd.
                 else results.iloc[0:0]
             missing = None
             if built.empty:
-                missing = (family.why_not or family.apps_not_built.get(app)
-                           or reasons.get((app, family.target, "yosys+nextpnr"))
-                           or reasons.get((app, family.target, "yosys-xc7"))
-                           or reasons.get((app, family.target, "yosys-intel")) or "no target for this board")
+                missing = (family.why_not or family.apps_not_built.get(app) or reason_of.get((app, family.target))
+                           or "no target for this board")
             device = str(built["device"].dropna().iloc[0]) if len(built) and built["device"].notna().any() else None
             blocks = None if built.empty else _block_ram(family)(built)
             values = {"logic": None if built.empty else _logic(family)(built),

@@ -7,11 +7,11 @@ Open flows run on the PyPI tools (the adapter maps their names): trellis (ECP5),
 nextpnr-himbaechel-gowin and apycula's gowin_pack; its run stage programs the board, so builds stop before it),
 oxide (Lattice Nexus, to the routed design) and gatemate (Cologne Chip GateMate, to the routed design) and
 edalize's generic flow with yosys alone (synthesis-only targets). The same generic flow with yosys' Xilinx or Intel
-synthesis gives the **synthesis estimates**
-for the paper's vendor parts, toolchains of their own (yosys-xc7, yosys-intel) so no reader takes them for Vivado's
-or Quartus' numbers. (The Intel estimate's synthesis is targets/c10lp/synth_estimate.tcl: yosys 0.70's synth_intel
-maps no block RAM for cyclone10lp, and for cycloneive, the Cyclone 10 LP's fabric, its M9K techmap stops on the apps'
-frame buffers, so the M9K blocks are yosys' own matches, counted unmapped.) Vendor flows run where their program is on
+synthesis gives the **synthesis estimates** for the paper's vendor parts, toolchains of their own (yosys-xc7,
+yosys-intel) so no reader takes them for Vivado's or Quartus' numbers. (The Intel estimate's synthesis is
+targets/c10lp/synth_estimate.tcl: yosys 0.70's synth_intel maps no block RAM for cyclone10lp, and for cycloneive,
+the Cyclone 10 LP's fabric, its M9K techmap stops on the apps' frame buffers, so the M9K blocks are yosys' own
+matches, counted unmapped.) Vendor flows run where their program is on
 PATH: the vivado flow, and the diamond and quartus tools of edalize's older tool API.
 """
 

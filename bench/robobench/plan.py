@@ -5,7 +5,8 @@
 GitHub runs at most 256 jobs per matrix. Within that, each build is a job of its own. Past it, a job takes whole
 cores (every target of a core in one job, so its --core and --target filters can select no build of another job),
 the cores dealt to the least loaded job, largest first, so the jobs' build counts stay even. Vendor builds go only
-to the self-hosted runners the repository has, a matrix of their own per runner.
+to the self-hosted runners the repository has, a matrix of their own per runner; a runner is labelled after its
+vendor flow (diamond, vivado, quartus: robobench.flows).
 """
 
 from __future__ import annotations
@@ -16,7 +17,6 @@ from dataclasses import dataclass
 from robobench.matrix import MatrixEntry
 
 MATRIX_LIMIT = 256  # jobs per matrix, GitHub Actions' limit
-RUNNER_OF_PROGRAM = {"diamondc": "diamond", "vivado": "vivado", "quartus_sh": "quartus"}  # self-hosted labels
 
 
 @dataclass(frozen=True)
@@ -64,7 +64,6 @@ def nightly_plan(entries: Sequence[MatrixEntry], runners: set[str], limit: int =
     matrix within the limit on its own)."""
     open_builds = [e for e in entries if e.program is None]
     vendor: list[Job] = []
-    for runner in sorted(runners & set(RUNNER_OF_PROGRAM.values())):
-        mine = [e for e in entries if e.program and RUNNER_OF_PROGRAM.get(e.program) == runner]
-        vendor += jobs(mine, limit, prefix=runner, runner=runner) if mine else []
+    for runner in sorted(runners & {e.flow for e in entries if e.program}):
+        vendor += jobs([e for e in entries if e.program and e.flow == runner], limit, prefix=runner, runner=runner)
     return {"open": jobs(open_builds, limit), "vendor": vendor}
