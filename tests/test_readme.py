@@ -111,9 +111,10 @@ def env_exports(_: Path) -> None:
 
 
 def sim_follower(tmp_path: Path) -> None:
-    """The README's line writes the committed reports/sim; this one, three scenes into the test's directory."""
-    done = succeeds(f".venv/bin/robobench sim follower_2cam --scenes 3 --out {tmp_path}")
-    assert re.search(r"^follower_2cam: reached [0-3] of 3 scenes", done.stdout, re.M), done.stdout
+    """The README's line writes the committed reports/sim; this one, a scene into the test's directory (reaching
+    is tests/sim's)."""
+    done = succeeds(f".venv/bin/robobench sim follower_2cam --scenes 1 --out {tmp_path}")
+    assert re.search(r"^follower_2cam: reached [01] of 1 scenes", done.stdout, re.M), done.stdout
     assert re.search(r"frames/s per loop", done.stdout)
     _files_in(tmp_path, "follower_2cam_still_trajectories.png", "follower_2cam_still_trajectories.svg")
 

@@ -66,7 +66,7 @@ def test_each_family_counts_in_its_own_unit(table: pd.DataFrame, results: pd.Dat
     assert (gatemate["unit"], gatemate["used"]) == ("CPE_LT", lt["used"].item()) and lt["used"].item() > 0
     for app in ("follower_1cam", "follower_2cam", "tracker_3cam"):
         assert cell(table, "GateMate", app, "logic")["missing"].startswith("no target: nextpnr-himbaechel-gatemate")
-    assert cell(table, "iCE40", "follower_1cam", "frame")["text"] == "80x60"
+    assert cell(table, "iCE40", "follower_1cam", "frame")["text"] == "320x240"
 
 
 @pytest.mark.parametrize("family", ["Xilinx 7-series, estimate", "Cyclone 10 LP, estimate"])

@@ -98,20 +98,25 @@ def test_fig9_compares_any_two_toolchains(tmp_path: Path) -> None:
     assert main(["report", "--reports", str(tmp_path), "--compare", "icecube", "diamond"]) == 2
 
 
-def test_the_same_results_render_to_the_same_bytes(tmp_path: Path) -> None:
-    """Two `robobench report` processes on the same results write byte-identical files (plots included: SVG
-    ids are salted, dates left out), so a commit of unchanged results shows no diff."""
+def test_the_same_results_render_to_the_same_bytes(reports: Path, tmp_path: Path) -> None:
+    """A `robobench report` process writes byte-identical files to the module's render of the same results in
+    another directory (plots included: SVG ids are salted, dates left out; the page names its baseline's path),
+    so a commit of unchanged results shows no diff."""
     shutil.copytree(REPOSITORY / "reports" / "baseline", tmp_path / "baseline")
-    renders = []
-    for _ in range(2):
-        done = subprocess.run([sys.executable, "-m", "robobench.cli", "report", "--results",
-                               str(REPOSITORY / "reports" / "results.csv"), "--reports", str(tmp_path)],
-                              capture_output=True, text=True, cwd=REPOSITORY, timeout=300)
-        assert done.returncode == 0, done.stderr
-        renders.append({p.relative_to(tmp_path): p.read_bytes() for p in sorted(tmp_path.rglob("*"))
-                        if p.is_file() and "baseline" not in p.parts})
-    assert renders[0].keys() == renders[1].keys() and len(renders[0]) > 20
-    assert [name for name in renders[0] if renders[0][name] != renders[1][name]] == []
+    shutil.copytree(REPOSITORY / "reports" / "sim", tmp_path / "sim")
+    done = subprocess.run([sys.executable, "-m", "robobench.cli", "report", "--results",
+                           str(REPOSITORY / "reports" / "results.csv"), "--reports", str(tmp_path)],
+                          capture_output=True, text=True, cwd=REPOSITORY, timeout=300)
+    assert done.returncode == 0, done.stderr
+
+    def rendered(directory: Path) -> dict[Path, bytes]:
+        return {p.relative_to(directory): p.read_bytes().replace(str(directory).encode(), b"REPORTS")
+                for p in sorted(directory.rglob("*"))
+                if p.is_file() and not {"baseline", "sim"} & set(p.relative_to(directory).parts)}
+
+    mine, theirs = rendered(tmp_path), rendered(reports)
+    assert mine.keys() == theirs.keys() and len(mine) > 20, sorted(mine)
+    assert [name for name in mine if mine[name] != theirs[name]] == []
 
 
 def test_a_figure_is_drawn_again_exactly_when_its_data_or_its_files_change(tmp_path: Path) -> None:

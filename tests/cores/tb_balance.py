@@ -8,7 +8,7 @@ from __future__ import annotations
 import random
 
 import cocotb
-from bench_parameters import param
+from bench_parameters import param, setting
 from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, FallingEdge, ReadOnly, RisingEdge, Timer
 from serial_line import send_byte
@@ -20,6 +20,7 @@ CLK_HZ = param("CLK_HZ", 12_000_000)
 BAUD = param("BAUD", 115_200)
 BIT_NS = 1e9 / BAUD
 BYTE_NS = 10 * BIT_NS
+SAMPLES = int(setting("SAMPLES", "240"))  # angle samples in the stream
 
 
 async def clock(dut) -> None:
@@ -56,15 +57,17 @@ async def angle_stream_with_damage(dut) -> None:
 
     cocotb.start_soon(collect())
     rng = random.Random(21)
-    trace = balancing_trace(240, seed=3)
+    trace = balancing_trace(SAMPLES, seed=3)
     trace[:3] = [(0, 0), (255, 100), (100, 100)]  # the extremes, and an integer byte that looks decimal
     await send_byte(dut.rx, 45, BAUD)  # the tail of a sample cut by reset: needs a silence first, taken as nothing
     expected = []
+    kinds = ["lost integer", "lost decimal", "bad stop", "decimal over 100", "extra byte"]
+    damaged = set()
     for k, (integer, decimal) in enumerate(trace):
         rate_error = (-0.02, 0.0, 0.02)[k % 3]
         await idle(dut.rx, rng.uniform(3.6, 8), glitch=rng.random() < 0.3)
-        damage = rng.choice(["none"] * 6 + ["lost integer", "lost decimal", "bad stop", "decimal over 100",
-                                            "extra byte"]) if k > 3 else "none"
+        damage = rng.choice(["none"] * 6 + kinds) if k > 3 else "none"
+        damaged.add(damage)
         if damage != "lost integer":
             await send_byte(dut.rx, integer, BAUD, rate_error, stop=0 if damage == "bad stop" else 1)
         await idle(dut.rx, rng.choice([0, 0, 0.5, 1.0]))  # within a sample: back to back or nearly
@@ -77,7 +80,7 @@ async def angle_stream_with_damage(dut) -> None:
             expected.append((integer, decimal))
     await idle(dut.rx, 4)
     assert received == expected
-    assert len(expected) > 120
+    assert len(expected) > SAMPLES // 3 and damaged >= set(kinds), (len(expected), damaged)
 
 
 def pd_model(trace: list[tuple[int, int]], setpoint: int, kp: int, kd: int) -> list[int]:

@@ -1,7 +1,10 @@
 # SPDX-License-Identifier: MIT
-"""cocotb bench for color_detect: random scenes streamed pixel by pixel, results against models.vision."""
+"""cocotb bench for color_detect (through tests/cores/hdl/color_detect_bench.v): random scenes streamed pixel by
+pixel, a pixel per clock from a word_player, results against models.vision."""
 
 from __future__ import annotations
+
+from pathlib import Path
 
 import cocotb
 import numpy as np
@@ -22,43 +25,51 @@ BW = (((WIDTH + 7) // 8) * HEIGHT).bit_length()
 LATENCY = 10  # clock edges from the one that samples pix_eof to result_valid, as the module header states
 
 
+XW = (WIDTH - 1).bit_length()  # color_detect's pix_x width, $clog2(WIDTH)
+# A stream word of tests/cores/hdl/color_detect_bench.v: {pix_valid, pix_sof, pix_eof, pix_x, pix_rgb}.
+VALID, SOF, EOF = (1 << (XW + 12 + k) for k in (2, 1, 0))
+
+
 async def reset(dut) -> None:
+    """Reset, the stream idle (the player's word starts zero)."""
     dut.rst.value = 1
-    dut.pix_valid.value = 0
-    dut.pix_sof.value = 0
-    dut.pix_eof.value = 0
+    dut.play.value = 0
     dut.color.value = 0
     for _ in range(3):
         await FallingEdge(dut.clk)
     dut.rst.value = 0
 
 
-async def stream(dut, pixels: np.ndarray, rng: np.random.Generator | None = None, eof: bool = True) -> None:
-    """Play a (H, W) frame of 12-bit pixels on the stream, inputs set on falling edges, with a few idle
-    cycles inside the frame when rng is given."""
+def frame_words(pixels: np.ndarray, rng: np.random.Generator | None = None, eof: bool = True) -> list[int]:
+    """The stream words of a (H, W) frame of 12-bit pixels, a word per clock, with a few idle cycles inside the
+    frame when rng is given (an idle word repeats the word before it, not valid)."""
     width = pixels.shape[1]
     flat = pixels.reshape(-1).tolist()
     last = len(flat) - 1
     gaps = set(rng.integers(0, len(flat), size=len(flat) // 50).tolist()) if rng is not None else set()
-    # Only what changes is written, through handles looked up once: the per-pixel Python is the bench's cost.
-    valid, x, rgb, sof, eof_, falling = dut.pix_valid, dut.pix_x, dut.pix_rgb, dut.pix_sof, dut.pix_eof, \
-        FallingEdge(dut.clk)
-    valid.value = 1
+    words: list[int] = []
     for index, value in enumerate(flat):
-        if index in gaps:  # an idle cycle inside the frame
-            valid.value = 0
-            await falling
-            valid.value = 1
-        x.value = index % width
-        rgb.value = value
-        if index < 2:
-            sof.value = index == 0
-        if eof and index == last:
-            eof_.value = 1
-        await falling
-    valid.value = 0
-    sof.value = 0
-    eof_.value = 0
+        if index in gaps:
+            words.append(idle(words[-1] if words else 0))
+        words.append(VALID | (SOF if index == 0 else 0) | (EOF if eof and index == last else 0)
+                     | (index % width) << 12 | value)
+    return words
+
+
+def idle(word: int) -> int:
+    return word & ~(VALID | SOF | EOF)
+
+
+async def stream(dut, words: list[int]) -> None:
+    """Play the words, then an idle one; return on the falling edge that puts the idle word on the pins, the first
+    clock after the last word."""
+    words = [*words, idle(words[-1])]
+    Path("stream.hex").write_text("\n".join(map("{:x}".format, words)) + "\n")
+    dut.length.value = len(words)
+    dut.play.value = 1
+    await RisingEdge(dut.busy)
+    dut.play.value = 0
+    await FallingEdge(dut.busy)
 
 
 async def result(dut, limit: int = 64) -> tuple[vision.Detection, int]:
@@ -93,7 +104,7 @@ async def random_scenes_match_the_model(dut) -> None:
         kind = scenes.KINDS[number % len(scenes.KINDS)] if number < 3 * len(scenes.KINDS) else "disc"
         image = scenes.scene(rng, WIDTH, HEIGHT, "red" if color_name == "off" else color_name, kind)
         dut.color.value = vision.COLORS[color_name]
-        await stream(dut, vision.pack444(vision.to_rgb444(image)), rng)
+        await stream(dut, frame_words(vision.pack444(vision.to_rgb444(image)), rng))
         found, cycles = await result(dut)
         want = expected(image, vision.COLORS[color_name])
         assert found == want, f"scene {number} ({color_name}, {kind}, seed {SEED}): {found} != {want}"
@@ -115,18 +126,18 @@ async def reset_and_cut_frames(dut) -> None:
     image = scenes.scene(rng, WIDTH, HEIGHT, "green", "fill")
     dut.color.value = vision.COLORS["green"]
     pixels = vision.pack444(vision.to_rgb444(image))
-    await stream(dut, pixels[: HEIGHT // 2], eof=False)  # cut short: no eof
+    await stream(dut, frame_words(pixels[: HEIGHT // 2], eof=False))  # cut short: no eof
     for _ in range(40):
         await RisingEdge(dut.clk)
         await ReadOnly()
         assert not dut.result_valid.value, "a frame cut short produced a result"
     await FallingEdge(dut.clk)
     image = scenes.scene(rng, WIDTH, HEIGHT, "green", "left_edge")
-    await stream(dut, vision.pack444(vision.to_rgb444(image)))
+    await stream(dut, frame_words(vision.pack444(vision.to_rgb444(image))))
     found, _ = await result(dut)
     assert found == expected(image, vision.COLORS["green"])
     # A reset in the middle of a frame: no result from it, and the outputs clear.
-    await stream(dut, pixels[: HEIGHT // 2], eof=False)
+    await stream(dut, frame_words(pixels[: HEIGHT // 2], eof=False))
     dut.rst.value = 1
     await FallingEdge(dut.clk)
     dut.rst.value = 0
@@ -148,10 +159,8 @@ async def a_frame_starting_during_the_scan_abandons_it(dut) -> None:
     for gap in (0, 3, LATENCY - 2):  # cycles between the first frame's last pixel and the next frame's first
         first = scenes.scene(rng, WIDTH, HEIGHT, "blue", "disc")
         second = scenes.scene(rng, WIDTH, HEIGHT, "blue", "left_edge")
-        await stream(dut, vision.pack444(vision.to_rgb444(first)))
-        for _ in range(gap):
-            await FallingEdge(dut.clk)
-        await stream(dut, vision.pack444(vision.to_rgb444(second)))
+        ahead = frame_words(vision.pack444(vision.to_rgb444(first)))
+        await stream(dut, ahead + [idle(ahead[-1])] * gap + frame_words(vision.pack444(vision.to_rgb444(second))))
         found, _ = await result(dut)
         assert found == expected(second, vision.COLORS["blue"]), f"gap {gap}: {found}"
         for _ in range(3 * LATENCY):

@@ -2,7 +2,8 @@
 """Smoke test of the follower apps' top level (through tests/cores/hdl/follower_bench.v): camera models play
 scenes, a test-side GoPiGo3 SPI decoder reads the wheel and servo commands, and they must do what a robot should:
 ball to the right, the left wheel faster; to the left, the reverse; no ball, both stopped; ball close, backwards;
-the rear camera's ball to the right turns the servo that way. The LEDs show what the header says (proximity, seen,
+a lost ball's last command held for exactly HOLD_FRAMES frames, then both stopped; the rear camera's ball to the
+right turns the servo that way. The LEDs show what the header says (proximity, seen,
 configured, the front color), and the color button steps the front color in the documented order."""
 
 from __future__ import annotations
@@ -17,9 +18,12 @@ from spi_monitor import decode_frames
 from models import ov7670
 from models.scenes import _paint_disc
 
-FRONT, REAR, SRC_W, SRC_H, SCALE, SCK_HZ, BUTTON_HZ = (
-    param(n) for n in ("FRONT", "REAR", "SRC_WIDTH", "SRC_HEIGHT", "SCALE", "SCK_HZ", "BUTTON_HZ"))
+FRONT, REAR, SRC_W, SRC_H, SCALE, SCK_HZ, BUTTON_HZ, HOLD_FRAMES = (
+    param(n) for n in ("FRONT", "REAR", "SRC_WIDTH", "SRC_HEIGHT", "SCALE", "SCK_HZ", "BUTTON_HZ", "HOLD_FRAMES"))
 CLOCK_NS = 40  # the bench's 25 MHz system clock
+# A frame's detection is decided after its last line, so the stop a lost ball's (HOLD_FRAMES + 1)-th empty frame
+# causes goes out on the link while the frame after it plays.
+RESULT_LATENCY_FRAMES = 1
 # The header's color order, as {red, green, blue} codes: red, green, blue, yellow, cyan, magenta, white.
 COLOR_ORDER = [0b100, 0b010, 0b001, 0b110, 0b011, 0b101, 0b111]
 RED, GREEN = (230, 30, 20), (25, 220, 30)  # the default front and rear colors
@@ -45,6 +49,8 @@ class Robot:
             getattr(dut, f"cam{k}_pclk").value = 0
         dut.btn.value = 0
         self.commands: dict[tuple[int, int], int] = {}  # (message type, port) -> last value sent
+        self.frames_played = 0
+        self.stopped_after: int | None = None  # frames played when both wheels were last commanded to stop
         cocotb.start_soon(decode_frames(dut.spi_sck, dut.spi_mosi, dut.spi_cs_n, SCK_HZ, 10, self.on_frame))
 
     def on_frame(self, frame: list[int]) -> None:
@@ -52,7 +58,10 @@ class Robot:
         if frame[1] in (14, 9):  # SET_MOTOR_DPS (2 * dps), SET_SERVO (us), 16-bit big-endian
             value = frame[3] << 8 | frame[4]
             value = value - (1 << 16) if value >> 15 else value
+            moving = self.wheels != (0, 0)
             self.commands[(frame[1], frame[2])] = value // 2 if frame[1] == 14 else value
+            if moving and self.wheels == (0, 0):
+                self.stopped_after = self.frames_played
 
     @property
     def leds(self) -> dict[str, int]:
@@ -69,6 +78,7 @@ class Robot:
         for _ in range(frames):
             await Combine(*(cocotb.start_soon(camera.frame(image)) for camera, image in zip(self.cameras, pictures,
                                                                                                strict=True)))
+            self.frames_played += 1
         await Timer(600, unit="us")  # a few messages at SCK_HZ
 
 
@@ -97,8 +107,11 @@ async def follows_the_ball(dut) -> None:
     await robot.show(front_view((0.5, 0.5, 0.45)))
     left, right = robot.wheels
     assert left < 0 and right < 0, f"ball close: back off, got {robot.wheels}"
-    await robot.show(front_view(None))
+    lost_after = robot.frames_played
+    await robot.show(front_view(None), frames=HOLD_FRAMES + RESULT_LATENCY_FRAMES + 2)
     assert robot.wheels == (0, 0), "ball gone: stop"
+    held = robot.stopped_after - lost_after - RESULT_LATENCY_FRAMES
+    assert held == HOLD_FRAMES, f"the lost ball's command held for {held} empty frames, want HOLD_FRAMES={HOLD_FRAMES}"
 
 
 @cocotb.test(skip=REAR == 0)

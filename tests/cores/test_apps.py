@@ -2,16 +2,26 @@
 """The apps' top levels under Verilator: small frames (64x48 from a 128x96 sensor) so a scene takes milliseconds;
 the same RTL the board targets build, with the simulation stand-in for the board's PLL."""
 
+import re
 from pathlib import Path
 
 import pytest
 from cocotb_run import BENCH_HDL, run_cocotb
 
 from robobench.build import load_spec, run_build
-from robobench.cores import cores_with_target, hdl_sources
+from robobench.cores import REPOSITORY, cores_with_target, hdl_sources
 from robobench.toolchain import tool_environment
 
 APPS = {"follower_1cam": (1, 0), "follower_2cam": (2, 0), "tracker_3cam": (2, 1)}
+# The one-camera app holds a lost ball as the app does by default, the published "stops after 63 frames without an
+# object" (docs/algorithms.md); the others stop at once, which keeps their scenes short.
+APP_HOLD_FRAMES = int(re.search(r"parameter integer HOLD_FRAMES\s*=\s*(\d+)",
+                                (REPOSITORY / "cores/apps/follower/follower.v").read_text())[1])
+HOLD_FRAMES = {"follower_1cam": APP_HOLD_FRAMES, "follower_2cam": 0, "tracker_3cam": 0}
+
+
+def test_the_follower_holds_a_lost_ball_for_the_published_63_frames_by_default() -> None:
+    assert APP_HOLD_FRAMES == 63
 
 
 @pytest.mark.parametrize("app", APPS)
@@ -19,9 +29,9 @@ def test_follower_app(app: str) -> None:
     front, rear = APPS[app]
     # The buttons sampled every 4 us instead of 10 ms: a press takes microseconds of simulated time.
     parameters = {"FRONT": front, "REAR": rear, "SRC_WIDTH": 128, "SRC_HEIGHT": 96, "SCALE": 2, "SCK_HZ": 2_000_000,
-                  "BUTTON_HZ": 250_000}
+                  "BUTTON_HZ": 250_000, "HOLD_FRAMES": HOLD_FRAMES[app]}
     run_cocotb(f"fpga-robotics:apps:{app}", "follower_bench", "tb_follower", parameters,
-               extra_sources=[*hdl_sources("fpga-robotics:board:direct_clock"), BENCH_HDL / "ov7670_player.v",
+               extra_sources=[*hdl_sources("fpga-robotics:board:direct_clock"), BENCH_HDL / "word_player.v",
                               BENCH_HDL / "follower_bench.v"])
 
 

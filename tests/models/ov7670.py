@@ -4,7 +4,7 @@
 PCLK's falling edge; the FPGA samples on the rising edge. Smaller frames scale the blanking down (the cores are
 parameterized, so are the tests).
 
-The pins are driven by tests/cores/hdl/ov7670_player.v from a sequence this model computes a frame at a time (a
+The pins are driven by tests/cores/hdl/word_player.v from a sequence this model computes a frame at a time (a
 word per PCLK), so the bench pays for a frame in numpy rather than for every PCLK in Python.
 """
 
@@ -52,8 +52,8 @@ def bus_words(data: np.ndarray, timing: Timing, held: int = 0, vsync: bool = Tru
 
 
 class Ov7670:
-    """Drives one ov7670_player: its PCLK (a clock of ``period_ns``), and ``play``, ``length`` and ``busy``; ``file``
-    is the player's FILE, in the simulator's working directory."""
+    """Drives one word_player of {VSYNC, HREF, D} words: its PCLK (a clock of ``period_ns``), and ``play``,
+    ``length`` and ``busy``; ``file`` is the player's FILE, in the simulator's working directory."""
 
     def __init__(self, pclk, play, length, busy, file: str, fmt: int, timing: Timing = DATASHEET,
                  period_ns: int = 40) -> None:

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// camera_line_bench: camera_line with its camera pins played by ov7670_player (instance `camera`); every other
+// camera_line_bench: camera_line with its camera pins played by a word_player (instance `camera`); every other
 // port is camera_line's own. Test-side only.
 `default_nettype none
 `include "frame_address.vh"
@@ -41,8 +41,8 @@ module camera_line_bench #(
     wire       vsync, href;
     wire [7:0] d;
 
-    ov7670_player #(.DEPTH(PLAYER_DEPTH), .FILE("camera.hex")) camera (
-        .pclk(pclk), .play(play), .length(length), .busy(busy), .vsync(vsync), .href(href), .d(d)
+    word_player #(.W(10), .DEPTH(PLAYER_DEPTH), .FILE("camera.hex")) camera (
+        .clk(pclk), .play(play), .length(length), .busy(busy), .word({vsync, href, d})
     );
 
     camera_line #(

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// follower_bench: the follower with each camera's pins played by its own ov7670_player (cam0, cam1, cam2, reading
+// follower_bench: the follower with each camera's pins played by its own word_player (cam0, cam1, cam2, reading
 // cam0.hex, ...; each with its own PCLK and play/length/busy ports; the ones beyond FRONT + REAR are not
 // connected), so a cocotb camera model can drive each. Test-side only.
 `default_nettype none
@@ -41,17 +41,17 @@ module follower_bench #(
     wire [2:0]  vsync, href;
     wire [23:0] d;
 
-    ov7670_player #(.DEPTH(PLAYER_DEPTH), .FILE("cam0.hex")) cam0 (
-        .pclk(cam0_pclk), .play(cam0_play), .length(cam0_length), .busy(cam0_busy), .vsync(vsync[0]),
-        .href(href[0]), .d(d[7:0])
+    word_player #(.W(10), .DEPTH(PLAYER_DEPTH), .FILE("cam0.hex")) cam0 (
+        .clk(cam0_pclk), .play(cam0_play), .length(cam0_length), .busy(cam0_busy),
+        .word({vsync[0], href[0], d[7:0]})
     );
-    ov7670_player #(.DEPTH(PLAYER_DEPTH), .FILE("cam1.hex")) cam1 (
-        .pclk(cam1_pclk), .play(cam1_play), .length(cam1_length), .busy(cam1_busy), .vsync(vsync[1]),
-        .href(href[1]), .d(d[15:8])
+    word_player #(.W(10), .DEPTH(PLAYER_DEPTH), .FILE("cam1.hex")) cam1 (
+        .clk(cam1_pclk), .play(cam1_play), .length(cam1_length), .busy(cam1_busy),
+        .word({vsync[1], href[1], d[15:8]})
     );
-    ov7670_player #(.DEPTH(PLAYER_DEPTH), .FILE("cam2.hex")) cam2 (
-        .pclk(cam2_pclk), .play(cam2_play), .length(cam2_length), .busy(cam2_busy), .vsync(vsync[2]),
-        .href(href[2]), .d(d[23:16])
+    word_player #(.W(10), .DEPTH(PLAYER_DEPTH), .FILE("cam2.hex")) cam2 (
+        .clk(cam2_pclk), .play(cam2_play), .length(cam2_length), .busy(cam2_busy),
+        .word({vsync[2], href[2], d[23:16]})
     );
     wire        xclk, sioc, siod;
     wire [11:0] rgb;
