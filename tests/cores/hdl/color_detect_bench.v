@@ -1,3 +1,4 @@
+// SPDX-License-Identifier: MIT
 // color_detect_bench: color_detect with its pixel stream played by a word_player (instance `stream`, words
 // {pix_valid, pix_sof, pix_eof, pix_x, pix_rgb} from stream.hex, on the falling edges of clk); every other port is
 // color_detect's own. WIDTH and HEIGHT are passed on; the pixel rule and the thresholds keep color_detect's own
