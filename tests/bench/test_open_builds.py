@@ -102,6 +102,8 @@ def test_the_nexus_build_routes_and_says_it_stops_there(tmp_path: Path) -> None:
     (fmax,) = [r for r in outcome.records if r.resource == "fmax_mhz"]
     assert fmax.clock == "clk" and fmax.met and fmax.constraint_mhz == 12.0
     assert {r.family for r in outcome.records} == {"Nexus"}
+    timed = {r.tool for r in outcome.records if r.resource == "seconds"}
+    assert timed == {"yosys", "nextpnr-nexus"}, "prjoxide did not run: it has no stage, no 0 s"
 
 
 def test_the_gatemate_build_is_placed_by_its_hook(tmp_path: Path) -> None:

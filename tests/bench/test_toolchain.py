@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import importlib.util
+import json
 import shlex
 import subprocess
 import sys
@@ -174,16 +175,18 @@ def test_a_nextpnr_hook_is_completed_from_the_builds_edam(tmp_path: Path) -> Non
 
 
 def test_a_packer_no_registry_serves_ends_the_build_after_routing(tmp_path: Path) -> None:
-    """prjoxide is on no registry: without it the Nexus build stops after routing, says so, and succeeds; where
-    it is on PATH it runs, and its exit status is the build's."""
+    """prjoxide is on no registry: without it the Nexus build stops after routing, says so, succeeds and records no
+    stage (nothing ran); where it is on PATH it runs, its stage is recorded, and its exit status is the build's."""
     environment = tool_environment()
     environment["PATH"] = ":".join(p for p in environment["PATH"].split(":") if not (Path(p) / "prjoxide").exists())
+    stages = tmp_path / "stages.jsonl"
+    environment["ROBOBENCH_STAGES"] = str(stages)
     said = subprocess.run([sys.executable, "-m", "robobench.toolchain", "prjoxide", "pack", "a.fasm", "a.bit"],
                           capture_output=True, text=True, env=environment, cwd=tmp_path)
     assert said.returncode == 0, said.stderr
     assert said.stderr.strip() == ("robobench: skipped: prjoxide not on PATH, and no package registry serves it: this "
                                    "Lattice Nexus build stops after routing, without a bitstream")
-    assert not (tmp_path / "a.bit").exists()
+    assert not (tmp_path / "a.bit").exists() and not stages.exists()
     program = tmp_path / "bin" / "prjoxide"
     program.parent.mkdir()
     program.write_text('#!/bin/sh\necho packed > "$3"; exit 3\n')
@@ -192,3 +195,5 @@ def test_a_packer_no_registry_serves_ends_the_build_after_routing(tmp_path: Path
     said = subprocess.run([sys.executable, "-m", "robobench.toolchain", "prjoxide", "pack", "a.fasm", "a.bit"],
                           capture_output=True, text=True, env=environment, cwd=tmp_path)
     assert said.returncode == 3 and (tmp_path / "a.bit").read_text() == "packed\n"
+    (stage,) = map(json.loads, stages.read_text().splitlines())
+    assert (stage["stage"], stage["exit"]) == ("prjoxide", 3)

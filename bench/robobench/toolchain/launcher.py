@@ -100,10 +100,10 @@ def command_for(tool: str, args: Sequence[str], work_root: Path = Path(".")) -> 
         at = args.index("--json") + 1
         args[at] = str(nexus_netlist.repaired(work_root / args[at]))
     if tool in YOWASP_TOOLS:
-        if tool.startswith("nextpnr-") and "--report" not in args and "--gui" not in args:
-            args += ["--report", NEXTPNR_REPORT]
-        if tool.startswith("nextpnr-") and "--write" not in args and "--gui" not in args:
-            args += ["--write", NEXTPNR_ROUTED]
+        if tool.startswith("nextpnr-") and "--gui" not in args:  # a GUI session is the user's, files and all
+            for option, output in (("--report", NEXTPNR_REPORT), ("--write", NEXTPNR_ROUTED)):
+                if option not in args:
+                    args += [option, output]
         return [find_program(f"yowasp-{tool}"), *args]
     return [find_program(tool), *args]
 
@@ -115,16 +115,13 @@ def main(argv: Sequence[str]) -> int:
         return 2
     env = {**os.environ, **assignments}
     tool, args = words[0], words[1:]
+    if tool in UNSERVED_PACKERS and shutil.which(tool) is None:  # nothing runs, so no stage is recorded
+        print(f"robobench: skipped: {tool} not on PATH, and no package registry serves it: this "
+              f"{UNSERVED_PACKERS[tool]} build stops after routing, without a bitstream", file=sys.stderr)
+        return 0
     start = time.monotonic()
     try:
-        if tool in UNSERVED_PACKERS and shutil.which(tool) is None:
-            print(f"robobench: skipped: {tool} not on PATH, and no package registry serves it: this "
-                  f"{UNSERVED_PACKERS[tool]} build stops after routing, without a bitstream", file=sys.stderr)
-            status = 0
-        elif tool == "yosys":
-            status = yosys.run_cli(args, env)
-        else:
-            status = subprocess.call(command_for(tool, args), env=env)
+        status = yosys.run_cli(args, env) if tool == "yosys" else subprocess.call(command_for(tool, args), env=env)
     except RobobenchError as error:
         print(f"robobench: {error}", file=sys.stderr)
         status = 2
