@@ -12,7 +12,7 @@ from bench_parameters import param, setting
 from cocotb.clock import Clock
 from cocotb.triggers import FallingEdge, ReadOnly, RisingEdge
 
-from models import scenes, vision
+from models import scenes, vision, word_player
 
 WIDTH, HEIGHT = param("WIDTH"), param("HEIGHT")
 # pixel_pass's thresholds and the proximity ones, where the test varies them (else the RTL's defaults).
@@ -63,13 +63,7 @@ def idle(word: int) -> int:
 async def stream(dut, words: list[int]) -> None:
     """Play the words, then an idle one; return on the falling edge that puts the idle word on the pins, the first
     clock after the last word."""
-    words = [*words, idle(words[-1])]
-    Path("stream.hex").write_text("\n".join(map("{:x}".format, words)) + "\n")
-    dut.length.value = len(words)
-    dut.play.value = 1
-    await RisingEdge(dut.busy)
-    dut.play.value = 0
-    await FallingEdge(dut.busy)
+    await word_player.play(Path("stream.hex"), [*words, idle(words[-1])], dut.play, dut.length, dut.busy)
 
 
 async def result(dut, limit: int = 64) -> tuple[vision.Detection, int]:

@@ -15,8 +15,9 @@ from pathlib import Path
 
 import numpy as np
 from cocotb.clock import Clock
-from cocotb.triggers import FallingEdge, RisingEdge, Timer
+from cocotb.triggers import Timer
 
+from models import word_player
 from robobench.sim.ov7670 import DATASHEET, RGB444, RGB565, Timing, pixel_bytes
 
 __all__ = ["HREF", "RGB444", "RGB565", "VSYNC", "Ov7670", "Timing", "bus_words", "pixel_bytes"]
@@ -81,9 +82,4 @@ class Ov7670:
                           line_bytes)
         words = edit(words) if edit is not None else words
         self.held = int(words[-1]) & 0xFF
-        self.file.write_text("\n".join(map("{:03x}".format, words.tolist())) + "\n")
-        self.length.value = len(words)
-        self.play.value = 1
-        await RisingEdge(self.busy)
-        self.play.value = 0
-        await FallingEdge(self.busy)
+        await word_player.play(self.file, words.tolist(), self.play, self.length, self.busy)
