@@ -38,6 +38,15 @@ def sizes(store: Path) -> tuple[int, int, int]:
             len(read_table(store, RESULTS)) if store.is_file() else 0)
 
 
+def scratch_reports(reports: Path) -> None:
+    """Copy what a run reads of the committed reports/ (results, builds, store, baseline) into ``reports``."""
+    reports.mkdir(parents=True)
+    for name in ("results.csv", "builds.csv", STORE_NAME, reuses_path(Path(STORE_NAME)).name):
+        if (REPOSITORY / "reports" / name).is_file():
+            shutil.copy2(REPOSITORY / "reports" / name, reports / name)
+    shutil.copytree(REPOSITORY / "reports" / "baseline", reports / "baseline")
+
+
 def run(reports: Path) -> float:
     start = time.perf_counter()
     done = subprocess.run([sys.executable, "-m", "robobench.cli", "run", "--reports", str(reports), "--store",
@@ -53,11 +62,7 @@ def main() -> None:
     args = parser.parse_args()
     with tempfile.TemporaryDirectory() as scratch:
         reports = Path(scratch) / "reports"
-        reports.mkdir()
-        for name in ("results.csv", "builds.csv", STORE_NAME, reuses_path(Path(STORE_NAME)).name):
-            if (REPOSITORY / "reports" / name).is_file():
-                shutil.copy2(REPOSITORY / "reports" / name, reports / name)
-        shutil.copytree(REPOSITORY / "reports" / "baseline", reports / "baseline")
+        scratch_reports(reports)
         store = reports / STORE_NAME
         print(f"bringing every build up to date: {run(reports):.1f} s", flush=True)
         before = sizes(store)
