@@ -7,7 +7,7 @@ import json
 import subprocess
 import sys
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
@@ -104,8 +104,10 @@ def read_reports(spec: BuildSpec) -> list[Record]:
     return records
 
 
-def outcome_of(spec: BuildSpec, returncode: int, seconds: float, log: Path, cached: bool = False) -> BuildOutcome:
-    """The outcome of a build that ran (or ran before): its reports and bitstream when it succeeded."""
+def outcome_of(spec: BuildSpec, returncode: int, seconds: float, log: Path, cached: bool = False,
+               read: Callable[[BuildSpec], list[Record]] | None = None) -> BuildOutcome:
+    """The outcome of a build that ran (or ran before): its records (``read``, read_reports unless given) and
+    bitstream when it succeeded."""
     outcome = BuildOutcome(spec, returncode, seconds, log, cached=cached)
     verdict, place_and_route = REPOSITORY / spec.work_root / VERDICT_FILE, REPOSITORY / spec.work_root / "next.log"
     if returncode != 0 and verdict.is_file():
@@ -113,7 +115,7 @@ def outcome_of(spec: BuildSpec, returncode: int, seconds: float, log: Path, cach
     elif returncode != 0 and place_and_route.is_file():
         outcome.does_not_fit = nextpnr.does_not_fit(place_and_route.read_text(errors="replace"))
     if returncode == 0:
-        outcome.records = read_reports(spec)
+        outcome.records = (read or read_reports)(spec)
         flow = flows.BY_NAME.get(spec.flow)
         suffix = flow.bitstream if flow else None
         bitstreams = sorted((REPOSITORY / spec.work_root).glob(f"*{suffix}")) if suffix else []

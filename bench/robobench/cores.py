@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import hashlib
 from functools import cache
 from pathlib import Path
 
@@ -35,6 +36,15 @@ def fusesoc_session():
     return session
 
 
+@cache
+def libraries_digest() -> str:
+    """SHA-256 of every .core file of the libraries (path and content): what fusesoc resolves a target from."""
+    digest = hashlib.sha256()
+    for core in sorted(fusesoc_session().get_cores().values(), key=lambda core: str(core.core_file)):
+        digest.update(str(core.core_file).encode() + b"\0" + Path(core.core_file).read_bytes())
+    return digest.hexdigest()
+
+
 def get_core(vlnv: Vlnv | str):
     """The core of that VLNV (or name without version) in the libraries, or a RobobenchError."""
     core = fusesoc_session().get_core(str(vlnv))
@@ -65,22 +75,29 @@ def target_options(core, target: str) -> dict[str, object]:
     return dict(core.get_tool_options(flags) if "tool" in flags else core.get_flow_options(flags))
 
 
+@cache
+def _dependency_tree(vlnv: str, target: str) -> tuple[object, dict[str, object], tuple[object, ...]]:
+    """The core, its target's flags and its dependency tree as fusesoc solves it (dependencies first): solved once
+    a process, as the session's cores are read once (the solver was most of a build key's time)."""
+    core = get_core(vlnv)
+    flags = target_flags(core, target)
+    return core, flags, tuple(fusesoc_session().cm.get_depends(core.name, flags))
+
+
 def dependencies(vlnv: Vlnv | str, target: str) -> list[tuple[object, list[dict]]]:
     """(core, its file entries) of a core's target and of every core it depends on, dependencies first, resolved
     as fusesoc does (each core is the top level only for itself). A core with no files has an empty list."""
-    core = get_core(vlnv)
-    flags = target_flags(core, target)
+    core, flags, tree = _dependency_tree(str(vlnv), target)
     return [(dependency, dependency.get_files({**flags, "is_toplevel": dependency.name == core.name}))
-            for dependency in fusesoc_session().cm.get_depends(core.name, flags)]
+            for dependency in tree]
 
 
 def target_parameters(vlnv: Vlnv | str, target: str) -> dict[str, dict]:
     """The parameters a build of the target sets, as fusesoc's edalizer collects them: each core of the dependency
     tree in turn, so an app may set a parameter its top-level core declares (the followers' one declaration)."""
-    core = get_core(vlnv)
-    flags = target_flags(core, target)
+    core, flags, tree = _dependency_tree(str(vlnv), target)
     parameters: dict[str, dict] = {}
-    for dependency in fusesoc_session().cm.get_depends(core.name, flags):
+    for dependency in tree:
         own = dependency.get_parameters({**flags, "is_toplevel": dependency.name == core.name}, parameters)
         parameters.update(own)
     return parameters

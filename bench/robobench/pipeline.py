@@ -7,12 +7,14 @@ from __future__ import annotations
 import shutil
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import dataclass
+from functools import partial
 from pathlib import Path
 
 import pandas as pd
 
 from robobench.build import BuildOutcome, load_spec
 from robobench.cache import build_or_reuse
+from robobench.flows import OPEN_NEXTPNR
 from robobench.lock import holding_the_build_tree
 from robobench.matrix import MatrixEntry
 from robobench.progress import reporter, skipped_line
@@ -33,7 +35,7 @@ from robobench.store import check as check_store
 from robobench.store import load as load_store
 from robobench.tables import Mapping
 from robobench.toolchain import check_toolchain, tool_environment
-from robobench.toolchain.environment import toolchain_identity
+from robobench.toolchain.environment import nextpnr_version, toolchain_identity, verilator_version
 
 
 @dataclass
@@ -84,14 +86,20 @@ def _run(entries: list[MatrixEntry], reports: Path, store: Path, jobs: int, use_
     for entry in skipped:
         print(skipped_line(entry, as_json))
     specs = [load_spec(entry.vlnv, entry.target) for entry in runnable]
-    with ThreadPoolExecutor(max_workers=jobs) as pool, reporter(len(specs), as_json=as_json) as report:
-        futures = [pool.submit(build_or_reuse, spec, env, use_cache) for spec in specs]
-        for future in as_completed(futures):
-            report(future.result())
+    # Each tool's --version at once (YoWASP's start-up is most of a no-op run), while the builds run or are reused;
+    # toolchain_identity, after them, finds every answer in their caches.
+    with ThreadPoolExecutor(max_workers=len(OPEN_NEXTPNR) + 1) as asking:
+        for version in [*(partial(nextpnr_version, tool) for tool in OPEN_NEXTPNR), verilator_version]:
+            asking.submit(version)
+        with ThreadPoolExecutor(max_workers=jobs) as pool, reporter(len(specs), as_json=as_json) as report:
+            futures = [pool.submit(build_or_reuse, spec, env, use_cache) for spec in specs]
+            for future in as_completed(futures):
+                report(future.result())
+    tools = toolchain_identity(env["ROBOBENCH_YOSYS"])
     outcomes = [future.result() for future in futures]  # the matrix's order, whatever finished first
     shared = provenance(env["ROBOBENCH_YOSYS"])
     rows = results_table(outcomes, shared)
-    builds = build_list(outcomes, skipped, shared, toolchain_identity(env["ROBOBENCH_YOSYS"]))
+    builds = build_list(outcomes, skipped, shared, tools)
     table = update(existing, rows, builds[builds["status"] != "skipped"])
     stored = append(rows, store) if len(rows) else load_store(store)
     return Run(outcomes, rows, table, publish(table, reports, stored, builds, columns=columns))

@@ -1,41 +1,48 @@
 # SPDX-License-Identifier: MIT
 """The plots, PNG and SVG (matplotlib, no display): Fig. 9 style grouped bars of each app's resource use in
 percent of the part, toolchains side by side, and the same per device family for Table 5; each app's Fmax per
-clock against twice its constraint; and every tracked metric's trend over the runs recorded in the store."""
+clock against twice its constraint; and every tracked metric's trend over the runs recorded in the store that
+changed it."""
 
 from __future__ import annotations
 
-import hashlib
 import io
-import json
 from collections.abc import Callable
-from functools import cache
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt
 import pandas as pd
 
 from robobench import family_table, paper
-from robobench.cores import REPOSITORY
+from robobench.digest import unless_written
 from robobench.errors import RobobenchError
 from robobench.fileio import write_atomically
 from robobench.paper import APPS
 from robobench.schema import to_csv
 from robobench.tables import CONFIGURATIONS, TABLES, long_table
 
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+matplotlib.use("Agg")  # no display: before pyplot is first imported
 # SVG ids (clip paths, glyphs) are random unless salted: a fixed salt makes the same data the same file.
 matplotlib.rcParams["svg.hashsalt"] = "fpga-robotics"
 
 FORMATS = ("png", "svg")
-DRAWN = REPOSITORY / "build" / "plots_drawn"  # a key per figure drawn: see _unless_drawn
 TREND_METRICS = (("TRELLIS_COMB", "ECP5 TRELLIS_COMB (LUT4 sites), nextpnr"), ("DP16KD", "ECP5 DP16KD blocks, nextpnr"),
                  ("ICESTORM_LC", "iCE40 ICESTORM_LC (logic cells), nextpnr"))
 
 
-def save_figure(figure: plt.Figure, directory: Path, name: str) -> list[Path]:
+def subplots(*grid: int, **options):
+    """pyplot.subplots, without a display. pyplot is imported on the first figure drawn: a run whose figures are
+    all drawn already (a no-op run) does not spend most of a second importing it."""
+    from matplotlib import pyplot
+
+    return pyplot.subplots(*grid, **options)
+
+
+def save_figure(figure: Figure, directory: Path, name: str) -> list[Path]:
     paths = []
     for fmt in FORMATS:
         buffer = io.BytesIO()
@@ -44,7 +51,9 @@ def save_figure(figure: plt.Figure, directory: Path, name: str) -> list[Path]:
         path = directory / f"{name}.{fmt}"
         write_atomically(path, buffer.getvalue())
         paths.append(path)
-    plt.close(figure)
+    from matplotlib import pyplot
+
+    pyplot.close(figure)
     return paths
 
 
@@ -102,7 +111,7 @@ def fig9(results: pd.DataFrame, directory: Path, toolchains: tuple[str, ...] = D
     if "yosys+nextpnr" in toolchains:  # ours is packed SLICEs, the paper's open flow printed a cell count there
         ticks[resources.index("logic")] += "\n(ours: packed SLICE sites)"
     resolutions = _resolutions()
-    figure, axes = plt.subplots(1, len(APPS), figsize=(4.6 * len(APPS), 4.2), sharey=True)
+    figure, axes = subplots(1, len(APPS), figsize=(4.6 * len(APPS), 4.2), sharey=True)
     width = 0.8 / len(series)
     for axis, app in zip(axes, APPS, strict=True):
         for k, (label, values) in enumerate(series.items()):
@@ -129,7 +138,7 @@ def families(results: pd.DataFrame, directory: Path) -> list[Path]:
     families side by side (those with a build of the app); a class a part does not rate is left out."""
     table = family_table.long_table(results)
     rated = table[table["resource"].isin(FAMILY_CLASSES) & table["percent"].notna()]
-    figure, axes = plt.subplots(1, len(family_table.APPS), figsize=(4.4 * len(family_table.APPS), 4.2), sharey=True)
+    figure, axes = subplots(1, len(family_table.APPS), figsize=(4.4 * len(family_table.APPS), 4.2), sharey=True)
     names = [f.name for f in family_table.FAMILIES if f.name in set(rated["family"])]
     width = 0.8 / max(1, len(names))
     for axis, app in zip(axes, family_table.APPS, strict=True):
@@ -152,7 +161,7 @@ def families(results: pd.DataFrame, directory: Path) -> list[Path]:
 
 def fmax(results: pd.DataFrame, directory: Path) -> list[Path]:
     clocks = results[(results["resource"] == "fmax_mhz") & results["design"].isin([*APPS, "self_balancing"])]
-    figure, axis = plt.subplots(figsize=(max(8, 0.7 * len(clocks)), 4.4))
+    figure, axis = subplots(figsize=(max(8, 0.7 * len(clocks)), 4.4))
     if clocks.empty:
         axis.text(0.5, 0.5, "no app built", ha="center", va="center")
     else:
@@ -170,12 +179,23 @@ def fmax(results: pd.DataFrame, directory: Path) -> list[Path]:
     return save_figure(figure, directory, "fmax")
 
 
-def trends(store: pd.DataFrame, directory: Path) -> list[Path]:
-    figure, axes = plt.subplots(1, len(TREND_METRICS), figsize=(5 * len(TREND_METRICS), 3.8))
+def trend_points(store: pd.DataFrame) -> pd.DataFrame:
+    """Of each tracked metric of each build, the runs that changed it: its first run, then each whose count
+    differs from the run before. A rerun that measured the same adds no point, so a no-op run draws nothing."""
+    columns = ["design", "target", "native_name", "run_date", "used", "git_dirty"]
+    natives = [native for native, _ in TREND_METRICS]
+    rows = store[store["native_name"].isin(natives) & store["tool"].astype(str).str.startswith("nextpnr")]
+    rows = rows.reindex(columns=columns).sort_values(["design", "target", "native_name", "run_date"], kind="stable")
+    before = rows.groupby(["design", "target", "native_name"])["used"].shift()
+    return rows[before.isna() | (rows["used"] != before)].reset_index(drop=True)
+
+
+def trends(points: pd.DataFrame, directory: Path) -> list[Path]:
+    """Each tracked metric over the runs that changed it (trend_points)."""
+    figure, axes = subplots(1, len(TREND_METRICS), figsize=(5 * len(TREND_METRICS), 3.8))
     for axis, (native, title) in zip(axes, TREND_METRICS, strict=True):
-        rows = store[(store.get("native_name") == native) & store["tool"].astype(str).str.startswith("nextpnr")]
+        rows = points[points["native_name"] == native]
         for (design, target), group in rows.groupby(["design", "target"]):  # one line per build
-            group = group.sort_values("run_date")
             dates = pd.to_datetime(group["run_date"])
             axis.plot(dates, group["used"].astype(float), marker="o", label=f"{design} ({target})")
             dirty = group["git_dirty"].fillna(False).astype(bool).to_numpy()
@@ -187,51 +207,25 @@ def trends(store: pd.DataFrame, directory: Path) -> list[Path]:
         axis.tick_params(axis="x", labelrotation=30, labelsize=6)
         if rows.groupby(["design", "target"]).ngroups <= 8 and not rows.empty:
             axis.legend(fontsize="x-small")
-    figure.suptitle("Trends over the recorded runs (a red ring: a run from a dirty tree)")
+    figure.suptitle("Trends over the recorded runs that changed them (a red ring: a run from a dirty tree)")
     figure.tight_layout()
     return save_figure(figure, directory, "trends")
 
 
-@cache
-def _code_digest() -> str:
-    """The project's code and published data, and matplotlib: once a process, not once a figure."""
-    digest = hashlib.sha256(matplotlib.__version__.encode())
-    package = Path(__file__).parent
-    for source in [*sorted(package.rglob("*.py")), *sorted(paper.PUBLISHED.parent.glob("*"))]:
-        digest.update(str(source.relative_to(REPOSITORY)).encode() + b"\0" + source.read_bytes())
-    return digest.hexdigest()
-
-
-def _drawing_key(directory: Path, name: str, data: str, options: str) -> str:
-    """What a figure's files follow from: its data (as CSV text), its options, where it goes, and the code."""
-    return hashlib.sha256("\0".join([_code_digest(), data, options, str(directory.resolve()), name]).encode()
-                          ).hexdigest()
-
-
 def _unless_drawn(directory: Path, name: str, data: str, options: str,
                   draw: Callable[[], list[Path]]) -> list[Path]:
-    """``draw()``, unless ``name``'s files are those drawn last time from the same key (``data``: the figure's
-    data as CSV text): a figure is the same bytes
-    from the same data (salted SVG ids, no dates), so a no-op run skips drawing, most of its time. The keys live
-    under build/, with each file's hash, so a file edited or removed since is drawn again."""
-    def hashes(paths: list[Path]) -> dict[str, str]:
-        return {str(p): hashlib.sha256(p.read_bytes()).hexdigest() for p in paths}
-
-    stamp = DRAWN / _drawing_key(directory, name, data, options)
-    paths = [directory / f"{name}.{fmt}" for fmt in FORMATS]
-    if stamp.is_file() and all(p.is_file() for p in paths) and json.loads(stamp.read_text()) == hashes(paths):
-        return paths
-    written = draw()
-    write_atomically(stamp, json.dumps(hashes(written)))
-    return written
+    """``draw()``, unless the figure's files are those drawn last time from the same data (as CSV text) and
+    options (digest.unless_written): a no-op run skips drawing, most of its time."""
+    return unless_written([matplotlib.__version__, data, options, str(directory.resolve()), name], draw)
 
 
 def write_plots(results: pd.DataFrame, store: pd.DataFrame, directory: Path,
                 compare: tuple[str, ...] = DEFAULT_COMPARE) -> list[Path]:
     # These three draw no run's date, commit or host: a rerun that measured the same draws nothing new.
     drawn = to_csv(results.drop(columns=["run_date", "git_commit", "host"], errors="ignore"))
+    points = trend_points(store)
     return [*_unless_drawn(directory, "fig9_resources", drawn, " ".join(compare),
                            lambda: fig9(results, directory, compare)),
             *_unless_drawn(directory, "families", drawn, "", lambda: families(results, directory)),
             *_unless_drawn(directory, "fmax", drawn, "", lambda: fmax(results, directory)),
-            *_unless_drawn(directory, "trends", to_csv(store), "", lambda: trends(store, directory))]
+            *_unless_drawn(directory, "trends", to_csv(points), "", lambda: trends(points, directory))]

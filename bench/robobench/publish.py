@@ -11,13 +11,15 @@ from pathlib import Path
 import pandas as pd
 
 from robobench import cores_table
-from robobench.cores import REPOSITORY
+from robobench.cores import REPOSITORY, libraries_digest
+from robobench.digest import unless_written
 from robobench.family_table import write_family_table
 from robobench.fileio import write_atomically
 from robobench.goals import write_goals
 from robobench.plots import DEFAULT_COMPARE, check_compare, write_plots
 from robobench.report import REPORT_NAME, write_report
 from robobench.results import write_results
+from robobench.schema import RUN, to_csv
 from robobench.store import latest_runs
 from robobench.tables import Mapping, write_tables
 
@@ -51,8 +53,14 @@ def publish(results: pd.DataFrame, reports: Path, store: pd.DataFrame, builds: p
 
 def write_every_table(results: pd.DataFrame, directory: Path, builds: pd.DataFrame | None = None,
                       columns: Mapping | None = None) -> list[Path]:
-    """The paper's Tables 1 to 4 and Table 5, each family's column of open builds."""
-    return [*write_tables(results, directory, builds, columns), *write_family_table(results, directory, builds)]
+    """The paper's Tables 1 to 4 and Table 5, each family's column of open builds; rendered again only when what
+    they show changed (digest.unless_written). No table prints a run's date, commit or host, so a rerun that
+    measured the same renders nothing."""
+    shown = [to_csv(results.drop(columns=list(RUN), errors="ignore")),
+             "" if builds is None else builds.drop(columns=["run_date", "git_commit"], errors="ignore").to_csv(),
+             repr(columns), libraries_digest(), str(directory.resolve())]
+    return unless_written(shown, lambda: [*write_tables(results, directory, builds, columns),
+                                          *write_family_table(results, directory, builds)])
 
 
 def update_readme(readme: Path, name: str, markdown: str) -> None:

@@ -11,6 +11,7 @@ not the table it should be (no header, a column missing, a cut last row, a numbe
 from __future__ import annotations
 
 import csv
+import hashlib
 import io
 import math
 from dataclasses import dataclass, fields
@@ -137,7 +138,15 @@ def read_table(path: Path, schema: Schema) -> pd.DataFrame:
         raise RobobenchError(f"{path}: no such file; expected {schema.what}") from None
     except (OSError, UnicodeDecodeError) as error:
         raise RobobenchError(f"{path}: cannot read {schema.what}: {error}") from None
-    return parse_table(text, path, schema)
+    key = (str(path), schema.what, hashlib.sha256(text.encode()).digest())
+    if key not in _READ:  # a run reads its results and store more than once; they are parsed once
+        if len(_READ) >= 8:
+            _READ.pop(next(iter(_READ)))
+        _READ[key] = parse_table(text, path, schema)
+    return _READ[key].copy()
+
+
+_READ: dict[tuple[str, str, bytes], pd.DataFrame] = {}  # read_table's tables of this process, by content
 
 
 def empty(schema: Schema) -> pd.DataFrame:

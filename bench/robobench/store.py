@@ -52,15 +52,19 @@ def load(store: Path) -> pd.DataFrame:
     return _written_out(*_stored(store))
 
 
-def _measurement(rows: pd.DataFrame) -> list[tuple[str, ...]]:
-    """A build's rows as what they measured, in a fixed order, whatever run they came from."""
-    cells = rows.reindex(columns=MEASURED).map(cell_text)
-    return sorted(map(tuple, cells.to_numpy().tolist()))
+def _measurements(rows: pd.DataFrame, keys: pd.Series) -> dict[str, list[tuple[str, ...]]]:
+    """Per key (one per row of ``rows``): its rows as what they measured, in a fixed order, whatever run they came
+    from. The cells are written as text once for the whole table, not once a build."""
+    cells = rows.reindex(columns=MEASURED).map(cell_text).to_numpy().tolist()
+    measured: dict[str, list[tuple[str, ...]]] = {}
+    for key, row in zip(keys, cells, strict=True):
+        measured.setdefault(key, []).append(tuple(row))
+    return {key: sorted(group) for key, group in measured.items()}
 
 
-def _latest_measured(rows: pd.DataFrame, reuses: pd.DataFrame) -> dict[str, tuple[str, pd.DataFrame]]:
-    """Per build: the run that measured its latest rows (by run_date, a rerun's being its ``same_as``) and those
-    rows; found without writing the reruns out, which grow with every run."""
+def _latest_measured(rows: pd.DataFrame, reuses: pd.DataFrame) -> dict[str, tuple[str, list[tuple[str, ...]]]]:
+    """Per build: the run that measured its latest rows (by run_date, a rerun's being its ``same_as``) and what
+    those rows measured; found without writing the reruns out, which grow with every run."""
     newest: dict[str, tuple[str, str]] = {}  # build -> (its latest run's date, the run that measured it)
     dates = rows["run_date"].fillna("")
     measured = zip(key_strings(rows), dates, dates, strict=True)
@@ -68,9 +72,11 @@ def _latest_measured(rows: pd.DataFrame, reuses: pd.DataFrame) -> dict[str, tupl
     for build, date, origin in [*measured, *rerun]:
         if build not in newest or str(date) >= newest[build][0]:
             newest[build] = (str(date), str(origin))
-    by_run = dict(iter(rows.groupby(key_strings(rows, [*BUILD_KEY, "run_date"]), sort=False)))
-    return {build: (origin, by_run[f"{build}|{origin}"]) for build, (_, origin) in newest.items()
-            if f"{build}|{origin}" in by_run}
+    wanted = {f"{build}|{origin}": build for build, (_, origin) in newest.items()}
+    runs = key_strings(rows, [*BUILD_KEY, "run_date"])
+    chosen = runs.isin(wanted) if len(rows) else runs.astype(bool)
+    latest = _measurements(rows[chosen], runs[chosen].map(wanted))
+    return {build: (origin, latest[build]) for build, (_, origin) in newest.items() if build in latest}
 
 
 def check(store: Path) -> None:
@@ -84,9 +90,11 @@ def append(rows: pd.DataFrame, store: Path) -> pd.DataFrame:
     stored, reuses = _stored(store)
     latest = _latest_measured(stored, reuses)
     fresh, repeated = [], []
-    for key, group in rows.groupby(key_strings(rows, [*BUILD_KEY, "run_date"]), sort=False):
+    runs = key_strings(rows, [*BUILD_KEY, "run_date"])
+    measured = _measurements(rows, runs)
+    for key, group in rows.groupby(runs, sort=False):
         origin, previous = latest.get(key.rsplit("|", 1)[0], (None, None))
-        if previous is not None and _measurement(previous) == _measurement(group):
+        if previous is not None and previous == measured[key]:
             first = group.iloc[0]
             repeated.append({**{name: first[name] for name in (*BUILD_KEY, *RUN)}, "same_as": origin})
         else:

@@ -6,16 +6,22 @@ readable store that the rerun completes."""
 from __future__ import annotations
 
 import os
+import shutil
 import signal
 import subprocess
 import sys
 from pathlib import Path
 
 import pandas as pd
+import pytest
+from fusesoc.vlnv import Vlnv
 
-from robobench.build import load_spec
-from robobench.cache import build_key
+from conftest import FIXTURES
+from robobench.build import BuildSpec, load_spec, read_reports
+from robobench.cache import build_key, remembered_records
 from robobench.cores import REPOSITORY
+from robobench.parsers.builddir import NEXTPNR_REPORT
+from robobench.parsers.common import ReportNote
 from robobench.schema import RESULTS, read_table, to_csv
 from robobench.store import load, reuses_path
 from robobench.toolchain import tool_environment
@@ -75,3 +81,36 @@ def test_killed_run_leaves_a_readable_store_and_the_rerun_completes(tmp_path: Pa
     assert pd.read_csv(store).equals(rows), "and copies no row into the store: it records each build's reuse"
     assert len(pd.read_csv(reuses_path(store))) == 2 * len(CORES)
     assert load(store)["run_date"].nunique() == 3, "the earlier rows, the run that built, the run that reused"
+
+
+def test_a_reused_build_gives_the_records_and_notes_its_reports_give(tmp_path: Path, monkeypatch) -> None:
+    """remembered_records equals reading the reports (records and notes), reads them once, and reads them again
+    when a file of the build directory changes."""
+    spec = BuildSpec(Vlnv("fpga-robotics:test:remembered:1.0.0"), "alhambra2", "icestorm", "iCE40HX4K-TQ144",
+                     "iCE40", build_root=Path("build") / "tests" / tmp_path.name)
+    work_root = REPOSITORY / spec.work_root
+    work_root.mkdir(parents=True)
+    try:
+        report = work_root / NEXTPNR_REPORT
+        shutil.copy(FIXTURES / "nextpnr" / "nextpnr-ice40-0.11.1_hx8k_pll_counter_report.json", report)
+        with pytest.warns(ReportNote) as direct:
+            expected = read_reports(spec)
+        assert any(r.native_name == "ICESTORM_LC" and r.used for r in expected), "the report's own records"
+        for _ in range(2):  # read and remembered, then remembered: the same records and the same notes
+            with pytest.warns(ReportNote) as again:
+                assert remembered_records(spec, "key") == expected
+            assert [str(w.message) for w in again] == [str(w.message) for w in direct]
+
+        def reading(_spec: BuildSpec) -> list:
+            raise AssertionError("read the reports again")
+
+        monkeypatch.setattr("robobench.cache.read_reports", reading)
+        with pytest.warns(ReportNote):
+            assert remembered_records(spec, "key") == expected, "the second reuse parses nothing"
+        with pytest.raises(AssertionError, match="again"):
+            remembered_records(spec, "another key")  # the build's inputs changed
+        report.write_text(report.read_text() + " ")
+        with pytest.raises(AssertionError, match="again"):
+            remembered_records(spec, "key")  # a file of its directory changed
+    finally:
+        shutil.rmtree(REPOSITORY / spec.build_root)

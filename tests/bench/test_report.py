@@ -15,7 +15,7 @@ import pytest
 
 from robobench.cli import main
 from robobench.cores import REPOSITORY
-from robobench.plots import _unless_drawn
+from robobench.plots import _unless_drawn, trend_points
 from robobench.report import CHROMIUM
 from robobench.schema import RESULTS, read_table, to_csv
 
@@ -141,3 +141,17 @@ def test_a_figure_is_drawn_again_exactly_when_its_data_or_its_files_change(tmp_p
     _unless_drawn(tmp_path, "figure", to_csv(fewer), "", lambda: draw(fewer))
     _unless_drawn(tmp_path, "figure", to_csv(fewer), "other options", lambda: draw(fewer))
     assert drawn == [len(results), len(fewer), len(fewer), len(fewer), len(fewer)]
+
+
+def test_a_trend_has_a_point_per_run_that_changed_it() -> None:
+    """A rerun that measured the same count adds no point (so a no-op run draws no new trend); a change does, and
+    a count that comes back is a change too."""
+    row = {"target": "ulx3s", "tool": "nextpnr-ecp5", "native_name": "TRELLIS_COMB", "git_dirty": False}
+    runs = [("a", "2026-01-0{}T00:00:00", used) for used in (100, 100, 90, 90, 100)]
+    store = pd.DataFrame([{**row, "design": design, "run_date": date.format(day), "used": float(used)}
+                          for day, (design, date, used) in enumerate(runs, start=1)]
+                         + [{**row, "design": "a", "native_name": "SB_LUT4", "run_date": "2026-01-01T00:00:00",
+                             "used": 5.0, "tool": "yosys"}])
+    points = trend_points(store)
+    assert points["used"].tolist() == [100, 90, 100]
+    assert points["run_date"].tolist() == ["2026-01-01T00:00:00", "2026-01-03T00:00:00", "2026-01-05T00:00:00"]

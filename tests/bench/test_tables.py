@@ -142,3 +142,20 @@ def test_a_report_of_another_part_is_shown_with_its_part() -> None:
     assert "|  | this library | 6150 (28.05 %) (b) |" in markdown
     assert ("- (b) measured on LFE5UM-45F-8BG381C, not the LFE5U-85F-6BG381C of this table: its percentages are "
             "of that part") in markdown
+
+
+def test_tables_are_rendered_again_exactly_when_what_they_show_changes(results: pd.DataFrame, tmp_path: Path,
+                                                                       monkeypatch) -> None:
+    """A rerun that measured the same (only its date, commit and host are new) renders no table; a changed count
+    renders them all, and their files are what a first render writes."""
+    first = write_every_table(results, tmp_path, BUILDS)
+    written = {path: path.read_bytes() for path in first}
+    rendered = []
+    monkeypatch.setattr("robobench.publish.write_tables", lambda *args: rendered.append(args) or [])
+    rerun = results.assign(run_date="2030-01-01T00:00:00+00:00", git_commit="0" * 40, host="elsewhere")
+    assert write_every_table(rerun, tmp_path, BUILDS) == first and rendered == []
+    assert {path: path.read_bytes() for path in first} == written
+    changed = results.copy()
+    changed.loc[changed["used"].notna().idxmax(), "used"] += 1
+    write_every_table(changed, tmp_path, BUILDS)
+    assert len(rendered) == 1

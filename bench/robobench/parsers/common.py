@@ -3,11 +3,14 @@
 
 from __future__ import annotations
 
+import contextlib
 import dataclasses
 import datetime
 import json
 import re
+import threading
 import warnings
+from collections.abc import Iterator
 
 from robobench.errors import ParseError
 from robobench.records import Record
@@ -20,8 +23,25 @@ class ReportNote(UserWarning):
     text; :func:`robobench.parsers.detect.parse_paths` collects them as notes."""
 
 
+_HEARD = threading.local()  # per thread: the lists that hearing() gives notes to
+
+
 def note(path: str, line: int | None, text: str) -> None:
-    warnings.warn(ReportNote(f"{path}:{line}: {text}" if line else f"{path}: {text}"), stacklevel=2)
+    message = f"{path}:{line}: {text}" if line else f"{path}: {text}"
+    for notes in getattr(_HEARD, "lists", []):
+        notes.append(message)
+    warnings.warn(ReportNote(message), stacklevel=2)
+
+
+@contextlib.contextmanager
+def hearing(notes: list[str]) -> Iterator[None]:
+    """Each note this thread raises inside is also appended to ``notes`` (and still warned). Unlike
+    warnings.catch_warnings, it is safe with builds read in parallel threads."""
+    _HEARD.lists = [*getattr(_HEARD, "lists", []), notes]
+    try:
+        yield
+    finally:
+        _HEARD.lists = [heard for heard in _HEARD.lists if heard is not notes]
 
 
 NUMBER = re.compile(r"^\d{1,3}(?:,\d{3})+$|^\d+$|^\d*\.\d+$")
