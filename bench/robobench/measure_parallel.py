@@ -14,6 +14,7 @@ committed figure is of the whole matrix.
 from __future__ import annotations
 
 import argparse
+import json
 import os
 import resource
 import subprocess
@@ -38,7 +39,8 @@ def children_cpu_seconds() -> float:
 
 
 def build_pass(jobs: int, narrowing: list[str], scratch: Path) -> tuple[float, float, int]:
-    """Wall seconds, CPU seconds and builds made of one cold `robobench run` with ``jobs`` builds at once."""
+    """Wall seconds, CPU seconds and builds made (or that did not fit) of one cold `robobench run` with ``jobs``
+    builds at once."""
     reports = scratch / f"reports_j{jobs}"
     scratch_reports(reports)
     command = [sys.executable, "-m", "robobench.cli", "run", "--rebuild", "-j", str(jobs), "--json",
@@ -49,8 +51,8 @@ def build_pass(jobs: int, narrowing: list[str], scratch: Path) -> tuple[float, f
     if done.returncode != 0:
         raise SystemExit(f"robobench run -j {jobs} failed (exit {done.returncode}):\n"
                          f"{(done.stdout + done.stderr)[-3000:]}")
-    builds = sum(1 for line in done.stdout.splitlines() if line.startswith("{"))
-    return wall, cpu, builds
+    lines = [json.loads(line) for line in done.stdout.splitlines() if line.startswith("{")]
+    return wall, cpu, sum(1 for line in lines if line["status"] != "skipped")  # vendor builds without the tool
 
 
 def main() -> None:

@@ -4,6 +4,7 @@ entries, turn their reports into rows, update the results table, append the stor
 
 from __future__ import annotations
 
+import math
 import shutil
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import dataclass
@@ -12,7 +13,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from robobench.build import BuildOutcome, load_spec
+from robobench.build import BuildOutcome, BuildSpec, load_spec
 from robobench.cache import build_or_reuse
 from robobench.flows import OPEN_NEXTPNR
 from robobench.lock import holding_the_build_tree
@@ -92,17 +93,27 @@ def _run(entries: list[MatrixEntry], reports: Path, store: Path, jobs: int, use_
         for version in [*(partial(nextpnr_version, tool) for tool in OPEN_NEXTPNR), verilator_version]:
             asking.submit(version)
         with ThreadPoolExecutor(max_workers=jobs) as pool, reporter(len(specs), as_json=as_json) as report:
-            futures = [pool.submit(build_or_reuse, spec, env, use_cache) for spec in specs]
-            for future in as_completed(futures):
+            futures = {i: pool.submit(build_or_reuse, specs[i], env, use_cache)
+                       for i in longest_first(specs, existing)}
+            for future in as_completed(futures.values()):
                 report(future.result())
     tools = toolchain_identity(env["ROBOBENCH_YOSYS"])
-    outcomes = [future.result() for future in futures]  # the matrix's order, whatever finished first
+    outcomes = [futures[i].result() for i in range(len(specs))]  # the matrix's order, whatever ran first
     shared = provenance(env["ROBOBENCH_YOSYS"])
     rows = results_table(outcomes, shared)
     builds = build_list(outcomes, skipped, shared, tools)
     table = update(existing, rows, builds[builds["status"] != "skipped"])
     stored = append(rows, store) if len(rows) else load_store(store)
     return Run(outcomes, rows, table, publish(table, reports, stored, builds, columns=columns))
+
+
+def longest_first(specs: list[BuildSpec], results: pd.DataFrame) -> list[int]:
+    """The indices of ``specs``, the builds that took longest last time (their tools' ``seconds`` rows in
+    ``results``) first, and before them those never timed: with several builds at once, a long build started
+    last would keep one worker busy while the others wait at the end of the run."""
+    timed = results[results["resource"] == "seconds"].groupby(["design", "target"])["used"].sum()
+    expected = [float(timed.get((spec.design, spec.target), math.inf)) for spec in specs]
+    return sorted(range(len(specs)), key=lambda i: -expected[i])
 
 
 def merge(paths: list[Path], reports: Path, store: Path, columns: Mapping | None = None) -> Run:

@@ -9,11 +9,13 @@ from pathlib import Path
 
 import pandas as pd
 import pytest
+from fusesoc.vlnv import Vlnv
 
 from robobench import cache
-from robobench.build import BuildOutcome
+from robobench.build import BuildOutcome, BuildSpec, load_spec
 from robobench.cli import main
 from robobench.cores import REPOSITORY
+from robobench.pipeline import longest_first
 from robobench.schema import BUILDS, RESULTS, read_table, to_csv
 
 COMMITTED = read_table(REPOSITORY / "reports" / "results.csv", RESULTS)
@@ -120,3 +122,16 @@ def test_merge_updates_the_merged_builds_and_the_gate_compares_them(reports: Pat
     assert main(["regress", "--results", str(reports / "results.csv"), "--baseline", str(reports / "baseline")]) == 1
     report = capsys.readouterr().out
     assert "| regression | uart_rx | synth_ecp5 | yosys | logic | LUT4 |" in report and "not rebuilt" in report
+
+
+def test_builds_start_longest_first_and_the_untimed_before_them() -> None:
+    """With several builds at once the longest last time start first (a long one started last leaves the other
+    workers idle at the end); a build never timed starts before them all."""
+    results = read_table(REPOSITORY / "reports" / "results.csv", RESULTS)
+    seconds = results[results["resource"] == "seconds"].groupby(["design", "target"])["used"].sum()
+    specs = [load_spec(f"fpga-robotics:{core}", target) for core, target in
+             [("io:pwm", "synth_ecp5"), ("apps:tracker_3cam", "crosslink_nx_evn"), ("apps:follower_1cam", "ulx3s")]]
+    untimed = BuildSpec(Vlnv("fpga-robotics:test:untimed:1.0.0"), "synth_ecp5", "yosys", None)
+    timed = [seconds[(spec.design, spec.target)] for spec in specs]
+    assert timed[1] > timed[2] > timed[0], "the committed run's times, as the test reads them"
+    assert longest_first([*specs, untimed], results) == [3, 1, 2, 0]
