@@ -42,6 +42,9 @@ OPEN_FLOW: dict[str, ClassUnit] = {
     "TRELLIS_COMB": ("logic", "LUT4"),
     "TRELLIS_RAMW": ("lutram", "RAMW"),
     "SLICE": ("logic", "SLICE"),  # packed SLICE sites, counted from nextpnr's routed netlist
+    # nextpnr-ecp5 before its SLICE BEL was split into TRELLIS_COMB / TRELLIS_FF: one SLICE site of two
+    # LUT4s and two flip-flops, the unit Diamond counts
+    "TRELLIS_SLICE": ("logic", "SLICE"),
     # iCE40, yosys cells
     "SB_LUT4": ("logic", "LUT4"),
     "SB_CARRY": ("carry", "SB_CARRY"),

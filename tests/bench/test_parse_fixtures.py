@@ -239,6 +239,12 @@ HEADLINES: dict[str, dict] = {
     "gowin/gowin1.9.8.07_gw1nr9_tangnano9k_riscv_monitor_tr_content.html": dict(
         device="GW1NR-LV9QN88PC6/I5", family="Gowin", version="1.9.8.07", date="2023-11-20T22:45:04",
         fmax={"clk_27mhz": (83.6, 50.0, True)}),
+    # nextpnr-ecp5 before its SLICE BEL was split: TRELLIS_SLICE is a slice of two LUT4s (Diamond's unit); the
+    # Fmax is the one after routing, not the higher one after placement.
+    "nextpnr/nextpnr-ecp5-slice-layout_lfe5u25f_documented_nextpnr.log": dict(
+        device=None, family="ECP5", counts={"TRELLIS_SLICE": (118, 12144), "TRELLIS_IO": (11, 197)},
+        classes={"TRELLIS_SLICE": ("logic", "SLICE")},
+        fmax={"$glbnet$clk_25mhz$TRELLIS_IO_IN": (131.58, 25.0, True)}),
     "icetime/icetime_hx4k_alhambra2_apio_hardware.rpt": dict(
         device=None, family="iCE40", fmax={"critical path": (85.67, None, None)}),
     "icetime/icetime_up5k_picosoc_hardware.rpt": dict(
@@ -261,6 +267,8 @@ def test_headline_numbers(relative: str, fixture_text) -> None:
         assert any_record.date == expected["date"]
     for name, (used, available) in expected.get("counts", {}).items():
         assert (records[name].used, records[name].available) == (used, available), name
+    for name, (resource, unit) in expected.get("classes", {}).items():
+        assert (records[name].resource, records[name].unit) == (resource, unit), name
     for name, (fmax, constraint, met) in expected.get("fmax", {}).items():
         record = records[name]
         assert (record.fmax_mhz, record.constraint_mhz, record.met) == (fmax, constraint, met), name
