@@ -24,7 +24,7 @@ from robobench import flows
 from robobench.build import BuildOutcome, BuildSpec, build_and_judge, outcome_of, read_reports
 from robobench.cores import REPOSITORY, get_core, input_files, libraries_digest, target_flags, target_parameters
 from robobench.digest import code_digest
-from robobench.fileio import write_atomically
+from robobench.fileio import read_kept, write_atomically
 from robobench.parsers.builddir import VERDICT_FILE
 from robobench.parsers.common import ReportNote, hearing
 from robobench.records import Record
@@ -52,7 +52,7 @@ def _resolved(spec: BuildSpec) -> tuple[list[tuple[str, Path]], str]:
     work_root = REPOSITORY / spec.work_root
     path = work_root.with_name(work_root.name + RESOLVED_SUFFIX)
     resolving = hashlib.sha256(json.dumps([libraries_digest(), repr(spec), _version("fusesoc")]).encode()).hexdigest()
-    kept = json.loads(path.read_text()) if path.is_file() else {}
+    kept = read_kept(path)
     if kept.get("key") == resolving:
         return [(label, Path(name)) for label, name in kept["files"]], kept["target"]
     core = get_core(spec.vlnv)
@@ -109,7 +109,7 @@ def remembered_records(spec: BuildSpec, key: str) -> list[Record]:
     """A reused build's records, as read_reports gives them, with the notes it raised raised again. Read once
     and kept in the build directory: parsing every routed netlist again was most of a no-op run's time."""
     path, reading = REPOSITORY / spec.work_root / RECORDS_FILE, _reading_key(spec, key)
-    kept = json.loads(path.read_text()) if path.is_file() else {}
+    kept = read_kept(path)
     if kept.get("key") == reading:
         for message in kept["notes"]:
             warnings.warn(ReportNote(message), stacklevel=2)

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from robobench import paper
 from robobench.cores import REPOSITORY
-from robobench.fileio import write_atomically
+from robobench.fileio import read_kept, write_atomically
 
 STAMPS = REPOSITORY / "build" / "written"  # a stamp per derived output written: see unless_written
 
@@ -37,11 +37,10 @@ def unless_written(inputs: list[str], write: Callable[[], list[Path]]) -> list[P
     figure or table is the same bytes from the same data, so a no-op run skips rendering it. The stamps live
     under build/ with each file's hash, so a file edited or removed since is written again."""
     stamp = STAMPS / hashlib.sha256("\0".join([code_digest(), *inputs]).encode()).hexdigest()
-    if stamp.is_file():
-        kept = json.loads(stamp.read_text())
-        paths = [Path(name) for name in kept]
-        if all(path.is_file() for path in paths) and _file_hashes(paths) == kept:
-            return paths
+    kept = read_kept(stamp)
+    paths = [Path(name) for name in kept]
+    if kept and all(path.is_file() for path in paths) and _file_hashes(paths) == kept:
+        return paths
     written = write()
     write_atomically(stamp, json.dumps(_file_hashes(written)))
     return written

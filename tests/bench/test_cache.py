@@ -18,7 +18,7 @@ from fusesoc.vlnv import Vlnv
 
 from conftest import FIXTURES
 from robobench.build import BuildSpec, load_spec, read_reports
-from robobench.cache import build_key, remembered_records
+from robobench.cache import RECORDS_FILE, build_key, remembered_records
 from robobench.cores import REPOSITORY
 from robobench.parsers.builddir import NEXTPNR_REPORT
 from robobench.parsers.common import ReportNote
@@ -100,6 +100,9 @@ def test_a_reused_build_gives_the_records_and_notes_its_reports_give(tmp_path: P
             with pytest.warns(ReportNote) as again:
                 assert remembered_records(spec, "key") == expected
             assert [str(w.message) for w in again] == [str(w.message) for w in direct]
+
+        (work_root / RECORDS_FILE).write_text('{"key": "cut')  # what it kept, cut short: read again, no error
+        assert remembered_records(spec, "key") == expected
 
         def reading(_spec: BuildSpec) -> list:
             raise AssertionError("read the reports again")
