@@ -8,14 +8,12 @@ import math
 import shutil
 from concurrent.futures import ThreadPoolExecutor, as_completed
 from dataclasses import dataclass
-from functools import partial
 from pathlib import Path
 
 import pandas as pd
 
 from robobench.build import BuildOutcome, BuildSpec, load_spec
-from robobench.cache import build_or_reuse
-from robobench.flows import OPEN_NEXTPNR
+from robobench.cache import build_or_reuse, kept_toolchain_identity
 from robobench.lock import holding_the_build_tree
 from robobench.matrix import MatrixEntry
 from robobench.progress import reporter, skipped_line
@@ -36,7 +34,6 @@ from robobench.store import check as check_store
 from robobench.store import load as load_store
 from robobench.tables import Mapping
 from robobench.toolchain import check_toolchain, tool_environment
-from robobench.toolchain.environment import nextpnr_version, toolchain_identity, verilator_version
 
 
 @dataclass
@@ -87,17 +84,11 @@ def _run(entries: list[MatrixEntry], reports: Path, store: Path, jobs: int, use_
     for entry in skipped:
         print(skipped_line(entry, as_json))
     specs = [load_spec(entry.vlnv, entry.target) for entry in runnable]
-    # Each tool's --version at once (YoWASP's start-up is most of a no-op run), while the builds run or are reused;
-    # toolchain_identity, after them, finds every answer in their caches.
-    with ThreadPoolExecutor(max_workers=len(OPEN_NEXTPNR) + 1) as asking:
-        for version in [*(partial(nextpnr_version, tool) for tool in OPEN_NEXTPNR), verilator_version]:
-            asking.submit(version)
-        with ThreadPoolExecutor(max_workers=jobs) as pool, reporter(len(specs), as_json=as_json) as report:
-            futures = {i: pool.submit(build_or_reuse, specs[i], env, use_cache)
-                       for i in longest_first(specs, existing)}
-            for future in as_completed(futures.values()):
-                report(future.result())
-    tools = toolchain_identity(env["ROBOBENCH_YOSYS"])
+    with ThreadPoolExecutor(max_workers=jobs) as pool, reporter(len(specs), as_json=as_json) as report:
+        futures = {i: pool.submit(build_or_reuse, specs[i], env, use_cache) for i in longest_first(specs, existing)}
+        for future in as_completed(futures.values()):
+            report(future.result())
+    tools = kept_toolchain_identity(env["ROBOBENCH_YOSYS"])
     outcomes = [futures[i].result() for i in range(len(specs))]  # the matrix's order, whatever ran first
     shared = provenance(env["ROBOBENCH_YOSYS"])
     rows = results_table(outcomes, shared)

@@ -18,7 +18,7 @@ from fusesoc.vlnv import Vlnv
 
 from conftest import FIXTURES
 from robobench.build import BuildSpec, load_spec, read_reports
-from robobench.cache import RECORDS_FILE, build_key, remembered_records
+from robobench.cache import RECORDS_FILE, build_key, kept_toolchain_identity, remembered_records
 from robobench.cores import REPOSITORY
 from robobench.parsers.builddir import NEXTPNR_REPORT
 from robobench.parsers.common import ReportNote
@@ -117,3 +117,16 @@ def test_a_reused_build_gives_the_records_and_notes_its_reports_give(tmp_path: P
             remembered_records(spec, "key")  # a file of its directory changed
     finally:
         shutil.rmtree(REPOSITORY / spec.build_root)
+
+
+def test_the_toolchain_identity_is_asked_once_until_a_tool_package_changes(tmp_path: Path, monkeypatch) -> None:
+    asked = []
+    monkeypatch.setattr("robobench.cache.IDENTITY", tmp_path / "identity.json")
+    monkeypatch.setattr("robobench.cache.nextpnr_version", lambda tool: asked.append(tool) or "0.11")
+    monkeypatch.setattr("robobench.cache.verilator_version", lambda: asked.append("verilator") or "5")
+    monkeypatch.setattr("robobench.cache.toolchain_identity", lambda backend: f"tools with {backend}")
+    assert kept_toolchain_identity("pyosys") == "tools with pyosys" and len(asked) == 6, "every tool asked"
+    assert kept_toolchain_identity("pyosys") == "tools with pyosys" and len(asked) == 6, "none asked again"
+    assert kept_toolchain_identity("yowasp") == "tools with yowasp" and len(asked) == 12, "another backend"
+    monkeypatch.setattr("robobench.cache._version", lambda package: "9.9")  # every package upgraded
+    assert kept_toolchain_identity("yowasp") == "tools with yowasp" and len(asked) == 18
