@@ -17,7 +17,7 @@ import json
 import warnings
 from collections.abc import Mapping
 from concurrent.futures import ThreadPoolExecutor
-from functools import cache, partial
+from functools import cache
 from importlib import metadata
 from pathlib import Path
 
@@ -25,7 +25,7 @@ from robobench import flows
 from robobench.build import BuildOutcome, BuildSpec, build_and_judge, outcome_of, read_reports
 from robobench.cores import REPOSITORY, get_core, input_files, libraries_digest, target_flags, target_parameters
 from robobench.digest import code_digest
-from robobench.fileio import read_kept, write_atomically
+from robobench.fileio import kept_or_made, write_atomically
 from robobench.parsers.builddir import VERDICT_FILE
 from robobench.parsers.common import ReportNote, hearing
 from robobench.records import Record
@@ -48,40 +48,39 @@ def _version(package: str) -> str:
         return "absent"
 
 
+def _tool_versions() -> dict[str, str]:
+    return {package: _version(package) for package in TOOL_PACKAGES}
+
+
 def kept_toolchain_identity(yosys_backend: str) -> str:
     """toolchain_identity, kept in build/ while no tool package changed (what a tool says of itself is its wheel's):
     asking each YoWASP tool its version took a no-op run a second. Asked of them all at once when it is not kept."""
-    key = json.dumps([{package: _version(package) for package in TOOL_PACKAGES}, yosys_backend])
-    kept = read_kept(IDENTITY)
-    if kept.get("key") == key:
-        return str(kept["identity"])
-    with ThreadPoolExecutor(max_workers=len(flows.OPEN_NEXTPNR) + 1) as asking:  # each answer lands in its @cache
-        list(asking.map(lambda version: version(), [*(partial(nextpnr_version, tool) for tool in flows.OPEN_NEXTPNR),
-                                                    verilator_version]))
-    identity = toolchain_identity(yosys_backend)
-    write_atomically(IDENTITY, json.dumps({"key": key, "identity": identity}))
-    return identity
+    def ask() -> str:
+        with ThreadPoolExecutor(max_workers=len(flows.OPEN_NEXTPNR) + 1) as asking:  # each answer lands in its cache
+            asking.submit(verilator_version)
+            asking.map(nextpnr_version, flows.OPEN_NEXTPNR)
+        return toolchain_identity(yosys_backend)
+
+    identity, _ = kept_or_made(IDENTITY, json.dumps([_tool_versions(), yosys_backend]), ask)
+    return str(identity)
 
 
 def _resolved(spec: BuildSpec) -> tuple[list[tuple[str, Path]], str]:
     """(label, path) of every file the build reads, and its target's flow, options, parameters and top level as
     JSON: what fusesoc resolves from the .core files. Kept beside the build directory and resolved again only when
     a .core file of the libraries (or fusesoc) changed: fusesoc's solver was most of a no-op run's time."""
+    def resolve() -> dict:
+        core = get_core(spec.vlnv)
+        flags = target_flags(core, spec.target)
+        options = {"flow": spec.flow, "flow_options": core.get_flow_options(flags),
+                   "parameters": target_parameters(spec.vlnv, spec.target), "toplevel": core.get_toplevel(flags)}
+        return {"files": [(label, str(path)) for label, path in input_files(spec.vlnv, spec.target)],
+                "target": json.dumps(options, sort_keys=True, default=str)}
+
     work_root = REPOSITORY / spec.work_root
-    path = work_root.with_name(work_root.name + RESOLVED_SUFFIX)
     resolving = hashlib.sha256(json.dumps([libraries_digest(), repr(spec), _version("fusesoc")]).encode()).hexdigest()
-    kept = read_kept(path)
-    if kept.get("key") == resolving:
-        return [(label, Path(name)) for label, name in kept["files"]], kept["target"]
-    core = get_core(spec.vlnv)
-    flags = target_flags(core, spec.target)
-    files = input_files(spec.vlnv, spec.target)
-    options = json.dumps({"flow": spec.flow, "flow_options": core.get_flow_options(flags),
-                          "parameters": target_parameters(spec.vlnv, spec.target),
-                          "toplevel": core.get_toplevel(flags)}, sort_keys=True, default=str)
-    write_atomically(path, json.dumps({"key": resolving, "files": [(label, str(name)) for label, name in files],
-                                       "target": options}))
-    return files, options
+    resolved, _ = kept_or_made(work_root.with_name(work_root.name + RESOLVED_SUFFIX), resolving, resolve)
+    return [(label, Path(name)) for label, name in resolved["files"]], resolved["target"]
 
 
 def build_key(spec: BuildSpec, env: Mapping[str, str]) -> str:
@@ -94,7 +93,7 @@ def build_key(spec: BuildSpec, env: Mapping[str, str]) -> str:
     for label, path in files:
         add(label, path.read_bytes() if path.is_file() else b"")
     add("target", options.encode())
-    add("tools", json.dumps({p: _version(p) for p in TOOL_PACKAGES}, sort_keys=True).encode())
+    add("tools", json.dumps(_tool_versions(), sort_keys=True).encode())
     add("yosys backend", env.get("ROBOBENCH_YOSYS", "").encode())
     for source in sorted(ADAPTER.glob("*.py")):
         add(f"adapter {source.name}", source.read_bytes())
@@ -126,18 +125,17 @@ def _reading_key(spec: BuildSpec, key: str) -> str:
 def remembered_records(spec: BuildSpec, key: str) -> list[Record]:
     """A reused build's records, as read_reports gives them, with the notes it raised raised again. Read once
     and kept in the build directory: parsing every routed netlist again was most of a no-op run's time."""
-    path, reading = REPOSITORY / spec.work_root / RECORDS_FILE, _reading_key(spec, key)
-    kept = read_kept(path)
-    if kept.get("key") == reading:
-        for message in kept["notes"]:
+    def read() -> dict:
+        notes: list[str] = []
+        with hearing(notes):
+            records = read_reports(spec)
+        return {"notes": notes, "records": [record.as_dict() for record in records]}
+
+    read_before, kept = kept_or_made(REPOSITORY / spec.work_root / RECORDS_FILE, _reading_key(spec, key), read)
+    if kept:  # the notes were raised when the reports were read
+        for message in read_before["notes"]:
             warnings.warn(ReportNote(message), stacklevel=2)
-        return [Record(**fields) for fields in kept["records"]]
-    notes: list[str] = []
-    with hearing(notes):
-        records = read_reports(spec)
-    write_atomically(path, json.dumps({"key": reading, "notes": notes,
-                                       "records": [record.as_dict() for record in records]}))
-    return records
+    return [Record(**fields) for fields in read_before["records"]]
 
 
 def build_or_reuse(spec: BuildSpec, env: Mapping[str, str], use_cache: bool = True) -> BuildOutcome:

@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import os
 import tempfile
+from collections.abc import Callable
 from pathlib import Path
 
 _UMASK = os.umask(0)
@@ -39,3 +40,14 @@ def read_kept(path: Path) -> dict:
     except (OSError, ValueError):
         return {}
     return kept if isinstance(kept, dict) else {}
+
+
+def kept_or_made(path: Path, key: str, make: Callable[[], object]) -> tuple[object, bool]:
+    """The JSON value kept at ``path`` for ``key`` and True; or, when none is (another key, absent, unreadable),
+    ``make()``'s value, kept there for ``key``, and False."""
+    kept = read_kept(path)
+    if kept.get("key") == key and "value" in kept:
+        return kept["value"], True
+    value = make()
+    write_atomically(path, json.dumps({"key": key, "value": value}))
+    return value, False

@@ -74,7 +74,7 @@ def _latest_measured(rows: pd.DataFrame, reuses: pd.DataFrame) -> dict[str, tupl
             newest[build] = (str(date), str(origin))
     wanted = {f"{build}|{origin}": build for build, (_, origin) in newest.items()}
     runs = key_strings(rows, [*BUILD_KEY, "run_date"])
-    chosen = runs.isin(wanted) if len(rows) else runs.astype(bool)
+    chosen = runs.isin(set(wanted))
     latest = _measurements(rows[chosen], runs[chosen].map(wanted))
     return {build: (origin, latest[build]) for build, (_, origin) in newest.items() if build in latest}
 
