@@ -65,7 +65,10 @@ module pd_ctrl #(
     reg [1:0]           state;
     reg                 second;  // 0: kp * e, 1: kd * (e - e_prev)
     reg [CNTW-1:0]      steps;
-    reg signed [PW-1:0] multiplicand, product, p_term;
+    reg signed [PW-1:0] multiplicand, product;
+    // Accumulates the products: kp * e while kd's is made, then their sum, which the saturation reads from a
+    // flip-flop rather than through the adder.
+    reg signed [SUM_WIDTH-1:0] p_term;
     reg [GW-1:0]        magnitude;
     reg                 negative;
 
@@ -74,8 +77,8 @@ module pd_ctrl #(
     endfunction
 
     wire signed [PW-1:0] signed_product = negative ? -product : product;
-    wire signed [SUM_WIDTH-1:0] sum = {p_term[PW-1], p_term} + {signed_product[PW-1], signed_product};
-    wire signed [SUM_WIDTH-1:0] scaled = sum >>> SHIFT;
+    wire signed [SUM_WIDTH-1:0] sum = p_term + {signed_product[PW-1], signed_product};
+    wire signed [SUM_WIDTH-1:0] scaled = p_term >>> SHIFT;
 
     always @(posedge clk) begin
         if (rst) begin
@@ -91,7 +94,7 @@ module pd_ctrl #(
             steps        <= {CNTW{1'b0}};
             multiplicand <= {PW{1'b0}};
             product      <= {PW{1'b0}};
-            p_term       <= {PW{1'b0}};
+            p_term       <= {SUM_WIDTH{1'b0}};
             magnitude    <= {GW{1'b0}};
             negative     <= 1'b0;
             u            <= {OW{1'b0}};
@@ -112,6 +115,7 @@ module pd_ctrl #(
                         magnitude    <= abs_gain(gain_p);
                         negative     <= gain_p[GW-1];
                         product      <= {PW{1'b0}};
+                        p_term       <= {SUM_WIDTH{1'b0}};
                         steps        <= GW[CNTW-1:0];
                         second       <= 1'b0;
                         state        <= MULTIPLY;
@@ -123,7 +127,7 @@ module pd_ctrl #(
                             magnitude    <= magnitude >> 1;
                             steps        <= steps - 1'b1;
                         end else if (!second) begin
-                            p_term       <= signed_product;
+                            p_term       <= sum;
                             multiplicand <= have_prev ? {{GW{error_change[EW-1]}}, error_change} : {PW{1'b0}};
                             magnitude    <= abs_gain(gain_d);
                             negative     <= gain_d[GW-1];
@@ -131,7 +135,8 @@ module pd_ctrl #(
                             steps        <= GW[CNTW-1:0];
                             second       <= 1'b1;
                         end else begin
-                            state <= OUTPUT;
+                            p_term <= sum;
+                            state  <= OUTPUT;
                         end
                     OUTPUT: begin
                         if (scaled > MAX) u <= MAX[OW-1:0];
