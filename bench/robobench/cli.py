@@ -47,8 +47,7 @@ from robobench.results import (
     read_builds,
     read_results,
 )
-from robobench.store import STORE_NAME, append, latest_runs
-from robobench.store import load as load_store
+from robobench.store import STORE_NAME, append, latest_runs, measured
 from robobench.tables import load_mapping
 from robobench.toolchain import check_toolchain, shell_exports, tool_environment
 
@@ -77,7 +76,7 @@ def command_run(args: argparse.Namespace) -> int:
                         load_mapping(args.columns))
     print(f"updated {args.reports / RESULTS_NAME} with {len(done.rows)} rows of {len(done.outcomes)} builds "
           f"({len(done.table)} rows in all) and wrote {len(done.written) - 1} more files under {args.reports}; "
-          f"added {len(done.rows)} rows to {args.store}",
+          + done.stored,
           file=sys.stderr if args.json else sys.stdout)  # with --json, stdout is JSON lines only
     return 1 if done.failed else 0
 
@@ -109,14 +108,14 @@ def command_regress(args: argparse.Namespace) -> int:
 def command_merge(args: argparse.Namespace) -> int:
     done = pipeline.merge(args.tables, args.reports, args.store, load_mapping(args.columns))
     print(f"merged {len(args.tables)} tables, {len(done.rows)} rows into {args.reports / RESULTS_NAME} "
-          f"({len(done.table)} rows in all), added them to {args.store}, and wrote the goals, tables, plots and report")
+          f"({len(done.table)} rows in all), {done.stored}, and wrote the goals, tables, plots and report")
     return 0
 
 
 def command_tables(args: argparse.Namespace) -> int:
     if not args.store.exists():
         raise RobobenchError(f"{args.store}: no results store; `robobench run` and `robobench import` write it")
-    written = write_every_table(latest_runs(load_store(args.store)), args.out, read_builds(args.results),
+    written = write_every_table(latest_runs(measured(args.store)), args.out, read_builds(args.results),
                                 load_mapping(args.columns))
     print(f"wrote {len(written)} files to {args.out}")
     return 0
@@ -124,7 +123,7 @@ def command_tables(args: argparse.Namespace) -> int:
 
 def command_report(args: argparse.Namespace) -> int:
     results = read_results(args.results)
-    publish(results, args.reports, load_store(args.store), read_builds(args.results), tuple(args.compare),
+    publish(results, args.reports, measured(args.store), read_builds(args.results), tuple(args.compare),
             load_mapping(args.columns))
     page = args.reports / REPORT_NAME
     print(f"wrote {page}")
@@ -178,9 +177,9 @@ def command_import(args: argparse.Namespace) -> int:
     plan = imports.plan(result.records, args.design, args.toolchain, args.target)
     _print_lines(plan.notes)
     rows = plan.rows(provenance())
-    store = append(rows, args.store)
-    print(f"imported {len(rows)} records of {plan.design} ({plan.toolchain}, target {plan.target or 'none'}) into "
-          f"{args.store}: {len(store)} rows in all. {plan.where}")
+    appended = append(rows, args.store)
+    print(f"imported {len(rows)} records of {plan.design} ({plan.toolchain}, target {plan.target or 'none'}): "
+          f"{appended.summary(args.store)}, {len(appended.measured)} measured rows in all. {plan.where}")
     return 0
 
 

@@ -29,21 +29,22 @@ from robobench.results import (
     update,
 )
 from robobench.schema import RESULTS, empty, typed
-from robobench.store import append
+from robobench.store import append, measured
 from robobench.store import check as check_store
-from robobench.store import load as load_store
 from robobench.tables import Mapping
 from robobench.toolchain import check_toolchain, tool_environment
 
 
 @dataclass
 class Run:
-    """What a run did: its builds' outcomes, the rows they gave, the whole updated table, what it wrote."""
+    """What a run did: its builds' outcomes, the rows they gave, the whole updated table, what it wrote and what
+    it added to the store."""
 
     outcomes: list[BuildOutcome]
     rows: pd.DataFrame
     table: pd.DataFrame
     written: list[Path]
+    stored: str
 
     @property
     def failed(self) -> bool:
@@ -94,8 +95,12 @@ def _run(entries: list[MatrixEntry], reports: Path, store: Path, jobs: int, use_
     rows = results_table(outcomes, shared)
     builds = build_list(outcomes, skipped, shared, tools)
     table = update(existing, rows, builds[builds["status"] != "skipped"])
-    stored = append(rows, store) if len(rows) else load_store(store)
-    return Run(outcomes, rows, table, publish(table, reports, stored, builds, columns=columns))
+    if len(rows):
+        appended = append(rows, store)
+        stored, summary = appended.measured, appended.summary(store)
+    else:
+        stored, summary = measured(store), f"added nothing to {store}"
+    return Run(outcomes, rows, table, publish(table, reports, stored, builds, columns=columns), summary)
 
 
 def longest_first(specs: list[BuildSpec], results: pd.DataFrame) -> list[int]:
@@ -120,5 +125,6 @@ def _merge(paths: list[Path], tables: list[pd.DataFrame], reports: Path, store: 
     merged = typed(pd.concat(tables, ignore_index=True), RESULTS)
     builds = merged_build_list(zip(paths, tables, strict=True))
     table = update(existing_results(reports), merged, builds)
-    stored = append(merged, store)  # the merged runs are runs of the store like any other
-    return Run([], merged, table, publish(table, reports, stored, builds, columns=columns))
+    appended = append(merged, store)  # the merged runs are runs of the store like any other
+    return Run([], merged, table, publish(table, reports, appended.measured, builds, columns=columns),
+               appended.summary(store))

@@ -5,7 +5,9 @@
 The store grows with change, not with runs: a build whose rows are what the store's latest rows of that build
 already say (a reused build, an import read again) is recorded as one line naming the run whose rows it repeats
 (``same_as``) with its own commit, date and host, not as a copy of those rows. :func:`load` gives the whole store
-with every such run written out, so a reader sees one row per run and resource as ever.
+with every such run written out, so a reader sees one row per run and resource as ever; :func:`measured` gives
+the measured rows alone, all the project's tables and plots need (a rerun repeats a measurement's numbers), and
+does not grow with the runs.
 
 CSV, because the store is committed with the project: a run's change reads as a diff, and pandas,
 spreadsheets and shell tools read it without a driver. Each append rewrites its file through a temporary
@@ -14,6 +16,7 @@ file and a rename, so a run killed at any point leaves the previous, complete st
 
 from __future__ import annotations
 
+from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
@@ -44,6 +47,11 @@ def _written_out(rows: pd.DataFrame, reuses: pd.DataFrame) -> pd.DataFrame:
     repeated = rows.drop(columns=list(RUN)).assign(key=key_strings(rows, [*BUILD_KEY, "run_date"]))
     copies = repeats.merge(repeated, on="key", how="inner")[rows.columns]
     return pd.concat([rows, copies], ignore_index=True, sort=False)
+
+
+def measured(store: Path) -> pd.DataFrame:
+    """The store's rows as measured, each once, without the runs that repeated them."""
+    return _stored(store)[0]
 
 
 def load(store: Path) -> pd.DataFrame:
@@ -84,9 +92,24 @@ def check(store: Path) -> None:
     _stored(store)
 
 
-def append(rows: pd.DataFrame, store: Path) -> pd.DataFrame:
-    """Add ``rows`` to the store and return the whole store (as :func:`load` gives it). Each build of ``rows``
-    whose measurement equals the store's latest of that build is recorded as a reuse of it."""
+@dataclass(frozen=True)
+class Appended:
+    """What :func:`append` did: the store's measured rows after it (as :func:`measured` gives them), how many
+    rows it added, and how many builds it recorded as reruns of an earlier run instead."""
+
+    measured: pd.DataFrame
+    added_rows: int
+    reused_builds: int
+
+    def summary(self, store: Path) -> str:
+        return (f"added {self.added_rows} rows to {store}"
+                + (f" ({self.reused_builds} builds measured as before: one line each in {reuses_path(store).name})"
+                   if self.reused_builds else ""))
+
+
+def append(rows: pd.DataFrame, store: Path) -> Appended:
+    """Add ``rows`` to the store. Each build of ``rows`` whose measurement equals the store's latest of that
+    build is recorded as a reuse of it."""
     stored, reuses = _stored(store)
     latest = _latest_measured(stored, reuses)
     fresh, repeated = [], []
@@ -106,7 +129,7 @@ def append(rows: pd.DataFrame, store: Path) -> pd.DataFrame:
         reuses = typed(pd.concat([reuses, pd.DataFrame(repeated, columns=REUSES.names)], ignore_index=True),
                        REUSES)
         write_atomically(reuses_path(store), to_csv(reuses.reindex(columns=REUSES.names)))
-    return _written_out(stored, reuses)
+    return Appended(stored, sum(len(group) for group in fresh), len(repeated))
 
 
 def latest_runs(table: pd.DataFrame) -> pd.DataFrame:
