@@ -155,6 +155,14 @@ HEADLINES: dict[str, dict] = {
     "yosys/yosys0.30+25_synth_ecp5_lfe5u25f_amaranth_top.rpt": dict(
         device=None, family="ECP5", version="0.30+25", counts={
             "LUT4": (66, None), "CCU2C": (40, None), "TRELLIS_FF": (68, None), "TRELLIS_IO": (4, None)}),
+    # yosys 0.52's synth_xilinx: the count-last layout with port lines, and an "Estimated number of LCs" of 0 that
+    # is yosys' estimate, not a cell (the INV is a LUT to Vivado).
+    "yosys/yosys0.52+104_synth_xilinx_xc7a50t_blinky_yosys.log": dict(
+        device=None, family="Xilinx 7-series", version="0.52+104", counts={
+            "FDRE": (25, None), "CARRY4": (6, None), "IBUF": (1, None), "OBUF": (1, None), "BUFG": (1, None),
+            "INV": (1, None)},
+        classes={"FDRE": ("ff", "FF"), "CARRY4": ("carry", "CARRY4"), "IBUF": ("io", "IOB"),
+                 "BUFG": ("clock_buffer", "BUFG"), "INV": ("logic", "INV")}),
     "yosys/yosys0.9+4081_synth_ice40_up5k_picosoc_yosys.log": dict(
         device=None, family="iCE40", version="0.9+4081", counts={
             "SB_LUT4": (3351, None), "SB_CARRY": (770, None), "SB_DFFESR": (344, None), "SB_RAM40_4K": (4, None),
