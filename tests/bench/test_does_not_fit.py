@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
 """A design too big for its part is a result: `robobench run` exits 0, the build list says "does not fit" with
-what nextpnr's own utilisation printed (checked against the BSRAM cells yosys mapped), and, since the design's
-frame size is the SCALE parameter, the largest frame that fits; the verdict reads from a real log too."""
+what nextpnr's own utilisation printed (checked against the block RAM cells yosys mapped), and, since the design's
+frame size is the SCALE parameter, the largest frame that fits, found past a smaller frame that does not fit
+either; the verdict reads from a real Gowin log too."""
 
 from __future__ import annotations
 
@@ -13,11 +14,13 @@ from cli_runner import robobench
 from robobench.build import FRAME_SIZES
 from robobench.parsers.nextpnr import does_not_fit
 from robobench.schema import BUILDS, read_table
-from robobench.taxonomy import GOWIN
+from robobench.taxonomy import OPEN_FLOW
 
 FIXTURES = Path(__file__).parents[1] / "fixtures" / "reports" / "nextpnr"
-# A frame buffer of 12-bit pixels, 640x480 / SCALE squared, each read as it is rewritten (one address counter:
-# the fewer long nets, the sooner nextpnr routes the frame that fits), read out to one LED.
+# A frame buffer of 12-bit pixels, 640x480 / SCALE squared, each read as it is rewritten, read out to one LED. In
+# the Alhambra II's iCE40 (nextpnr places on a die of 32 RAM4K blocks, 4 Kbit each) 320x240 needs about 225 blocks
+# and 160x120 57, so the search goes on to 80x60, 15 blocks. (On a Gowin part the frame that fits took nextpnr 15 to
+# 20 s, routing its address nets over the long-wire segments; the iCE40 places and routes it in 2.)
 RTL = """module frame_hog #(parameter integer SCALE = 2) (input wire clk, output wire [5:0] led);
     localparam integer DEPTH = (640 / SCALE) * (480 / SCALE);
     localparam integer AW = $clog2(DEPTH);
@@ -39,16 +42,15 @@ filesets:
     files: [frame_hog.v]
     file_type: verilogSource
   board:
-    depend: [fpga-robotics:board:tangnano20k]
+    depend: [fpga-robotics:board:alhambra2]
 targets:
-  tangnano20k:
+  alhambra2:
     filesets: [rtl, board]
     toplevel: frame_hog
     parameters: [SCALE=2]
-    flow: apicula
+    flow: icestorm
     flow_options:
-      board: tangnano20k
-      nextpnr_options: [--freq, "27"]
+      nextpnr_options: [--hx4k, --package, tq144, --freq, "12"]
 parameters:
   SCALE:
     datatype: int
@@ -79,12 +81,14 @@ def test_a_design_too_big_is_a_verdict_with_the_largest_frame_that_fits(tmp_path
     assert build.status == "does not fit", build
     stat = json.loads((Path(build.log).with_suffix("") / "yosys_stat.json").read_text())
     (cells,) = [module["num_cells_by_type"] for module in stat["modules"].values()]
-    mapped = sum(count for cell, count in cells.items() if GOWIN.get(cell, ("",))[0] == "bram")
-    assert mapped > 46, cells
-    assert build.reason == f"needs {mapped} of 46 BSRAM; fits at SCALE=4, {FRAME_SIZES[4]}"
-    assert f"does not fit: frame_hog for tangnano20k (GW2AR-LV18QN88C8/I7) needs {mapped} of 46" in said.stdout
-    assert "does not fit: frame_hog for tangnano20k" in (reports / "results.md").read_text()
+    mapped = sum(count for cell, count in cells.items() if OPEN_FLOW.get(cell, ("",))[0] == "bram")
+    assert mapped > 32, cells
+    assert build.reason == f"needs {mapped} of 32 ICESTORM_RAM; fits at SCALE=8, {FRAME_SIZES[8]}"
+    assert f"does not fit: frame_hog for alhambra2 (iCE40HX4K-TQ144) needs {mapped} of 32" in said.stdout
+    assert "does not fit: frame_hog for alhambra2" in (reports / "results.md").read_text()
     work = Path(build.log).with_suffix("")
+    halved = (work.parent / f"{work.name}_SCALE4" / "next.log").read_text()
+    assert does_not_fit(halved) == "needs 57 of 32 ICESTORM_RAM", "160x120 was tried first, and did not fit"
     read = robobench("parse", str(work.relative_to(work.parents[2])))
     assert read.returncode == 0, read.stderr
-    assert f"{work.name}: does not fit: needs {mapped} of 46 BSRAM" in read.stderr, "a walk says so, no error"
+    assert f"{work.name}: does not fit: needs {mapped} of 32 ICESTORM_RAM" in read.stderr, "a walk says so, no error"
