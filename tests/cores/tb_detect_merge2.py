@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 """cocotb bench for detect_merge2: wide scenes split over two cameras; the merged result must equal
-models.vision.merge_two of the two cameras' model detections, arriving in any order; and the timeout."""
+models.vision.merge_two of the two cameras' model detections, arriving in any order; the timeout; and a result
+that arrives during the merge, which is merged instead."""
 
 from __future__ import annotations
 
@@ -156,3 +157,28 @@ async def a_silent_left_camera_times_out_as_empty(dut) -> None:
     await reset(dut)
     found, _ = await alone(dut, "right", np.random.default_rng(SEED + 3))
     assert found.centroid == 0b1000_0000  # the right camera's outer edge is the merged view's bit 7
+
+
+@cocotb.test()
+async def a_result_during_the_merge_starts_it_again_with_the_latest(dut) -> None:
+    """The merge takes eight cycles after the second camera's result: a newer result of either camera inside them
+    is merged instead (the header's rule), and there is one result, not two."""
+    await reset(dut)
+    rng = np.random.default_rng(SEED + 4)
+    wide = scenes.scene(rng, 2 * WIDTH, HEIGHT, "blue", "disc")
+    left, right = camera(wide[:, :WIDTH], vision.COLORS["blue"]), camera(wide[:, WIDTH:], vision.COLORS["blue"])
+    newer = camera(scenes.scene(rng, WIDTH, HEIGHT, "blue", "right_edge"), vision.COLORS["blue"])
+    assert vision.merge_two(left, newer, THRESHOLDS) != vision.merge_two(left, right, THRESHOLDS), "a real change"
+    for late in range(0, 8):  # cycles after the second result, each inside the merge
+        await send(dut, "left", left)
+        await send(dut, "right", right)
+        await ClockCycles(dut.clk, late, rising=False)
+        await send(dut, "right", newer)
+        found, timed_out = await result(dut, 40)
+        want = without_histogram(vision.merge_two(left, newer, THRESHOLDS))
+        assert found == want and not timed_out, f"right again {late} cycles into the merge: {found} != {want}"
+        for _ in range(30):
+            await RisingEdge(dut.clk)
+            await ReadOnly()
+            assert not dut.result_valid.value, f"a second result ({late} cycles in)"
+        await FallingEdge(dut.clk)
