@@ -60,6 +60,11 @@ OPEN_FLOW: dict[str, ClassUnit] = {
     "ICESTORM_DSP": ("dsp", "MAC16"),
     "ICESTORM_SPRAM": ("bram", "SPRAM"),
     "ICESTORM_PLL": ("pll", "PLL"),
+    # iCE40 UltraPlus oscillators, yosys cells and nextpnr BELs, in the unit Radiant's reports count them in
+    "SB_HFOSC": ("other", "HFOSC"),
+    "ICESTORM_HFOSC": ("other", "HFOSC"),
+    "SB_LFOSC": ("other", "LFOSC"),
+    "ICESTORM_LFOSC": ("other", "LFOSC"),
 }
 # Xilinx 7-series, yosys synth_xilinx cells (the synthesis estimate): a LUTk is one LUT6 site, as Vivado's "Slice
 # LUTs" counts them (so LUT4 here is not the ECP5's LUT4); shift registers are LUTs too (Vivado's "LUT as Memory").

@@ -253,6 +253,13 @@ HEADLINES: dict[str, dict] = {
         device=None, family="ECP5", counts={"TRELLIS_SLICE": (118, 12144), "TRELLIS_IO": (11, 197)},
         classes={"TRELLIS_SLICE": ("logic", "SLICE")},
         fmax={"$glbnet$clk_25mhz$TRELLIS_IO_IN": (131.58, 25.0, True)}),
+    # The iCE40 UltraPlus oscillator through both open tools: one HFOSC by either name, the unit Radiant's.
+    "yosys/yosys0.70_synth_ice40_up5k_hfosc_yosys.log": dict(
+        device=None, family="iCE40", version="0.70", counts={"SB_HFOSC": (1, None), "SB_DFF": (24, None)},
+        classes={"SB_HFOSC": ("other", "HFOSC")}),
+    "nextpnr/nextpnr-ice40-0.11.1_up5k_hfosc_nextpnr.log": dict(
+        device=None, family="iCE40", counts={"ICESTORM_HFOSC": (1, 1), "ICESTORM_LC": (27, 5280)},
+        classes={"ICESTORM_HFOSC": ("other", "HFOSC")}, fmax={"clk": (79.74, 12.0, True)}),
     "icetime/icetime_hx4k_alhambra2_apio_hardware.rpt": dict(
         device=None, family="iCE40", fmax={"critical path": (85.67, None, None)}),
     "icetime/icetime_up5k_picosoc_hardware.rpt": dict(
