@@ -157,6 +157,8 @@ def largest_frame_that_fits(spec: BuildSpec, env: Mapping[str, str]) -> str | No
             return f"fits at SCALE={larger}, {FRAME_SIZES[larger]}"
         if not trial.does_not_fit:
             return None  # it failed for another reason: no size is known to fit
+        # kept like any verdict, so that reading the build tree later says so of this directory too
+        write_atomically(REPOSITORY / trial.spec.work_root / VERDICT_FILE, trial.does_not_fit + "\n")
     return None
 
 

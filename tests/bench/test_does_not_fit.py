@@ -92,3 +92,6 @@ def test_a_design_too_big_is_a_verdict_with_the_largest_frame_that_fits(tmp_path
     read = robobench("parse", str(work.relative_to(work.parents[2])))
     assert read.returncode == 0, read.stderr
     assert f"{work.name}: does not fit: needs {mapped} of 32 ICESTORM_RAM" in read.stderr, "a walk says so, no error"
+    trial = robobench("parse", str(work.parent.relative_to(work.parents[2])))  # the trials' directories too
+    assert trial.returncode == 0, trial.stderr
+    assert f"{work.name}_SCALE4: does not fit: needs 57 of 32 ICESTORM_RAM" in trial.stderr
