@@ -27,6 +27,7 @@ from robobench.cores import REPOSITORY
 from robobench.errors import RobobenchError
 from robobench.fileio import write_atomically
 from robobench.machine import describe
+from robobench.parsers.yosys import SKIPPED_CELLS
 from robobench.toolchain import tool_environment
 
 OUT = REPOSITORY / "reports" / "blocks.md"
@@ -147,7 +148,7 @@ def flat_counts(work_root: Path) -> dict[str, float] | None:
         return None
     stat = json.loads(path.read_text())
     design = stat.get("design") or next(iter(stat["modules"].values()))
-    return {k: float(v) for k, v in design["num_cells_by_type"].items()}
+    return {k: float(v) for k, v in design["num_cells_by_type"].items() if k not in SKIPPED_CELLS}
 
 
 def main() -> None:
