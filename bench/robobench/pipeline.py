@@ -29,7 +29,7 @@ from robobench.results import (
     update,
 )
 from robobench.schema import RESULTS, empty, typed
-from robobench.store import append, measured
+from robobench.store import append
 from robobench.store import check as check_store
 from robobench.tables import Mapping
 from robobench.toolchain import check_toolchain, tool_environment
@@ -95,12 +95,9 @@ def _run(entries: list[MatrixEntry], reports: Path, store: Path, jobs: int, use_
     rows = results_table(outcomes, shared)
     builds = build_list(outcomes, skipped, shared, tools)
     table = update(existing, rows, builds[builds["status"] != "skipped"])
-    if len(rows):
-        appended = append(rows, store)
-        stored, summary = appended.measured, appended.summary(store)
-    else:
-        stored, summary = measured(store), f"added nothing to {store}"
-    return Run(outcomes, rows, table, publish(table, reports, stored, builds, columns=columns), summary)
+    appended = append(rows, store)  # no rows (every build skipped or failed): the store is read, not written
+    return Run(outcomes, rows, table, publish(table, reports, appended.measured, builds, columns=columns),
+               appended.summary(store))
 
 
 def longest_first(specs: list[BuildSpec], results: pd.DataFrame) -> list[int]:
