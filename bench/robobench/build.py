@@ -146,6 +146,11 @@ def run_build(spec: BuildSpec, env: Mapping[str, str]) -> BuildOutcome:
 FRAME_SIZES = {2: "320x240", 4: "160x120", 8: "80x60"}  # SCALE, the apps' frame size divider from 640x480
 
 
+def keep_verdict(outcome: BuildOutcome) -> None:
+    """A build's does-not-fit verdict, kept in its directory, where outcome_of and the build-tree reader find it."""
+    write_atomically(REPOSITORY / outcome.spec.work_root / VERDICT_FILE, f"{outcome.does_not_fit}\n")
+
+
 def largest_frame_that_fits(spec: BuildSpec, env: Mapping[str, str]) -> str | None:
     """For a build that does not fit, of a target that sets the frame divider SCALE: the largest frame size that
     does ("fits at SCALE=4, 160x120"), each smaller one built as the same target with SCALE overridden, in its
@@ -157,8 +162,7 @@ def largest_frame_that_fits(spec: BuildSpec, env: Mapping[str, str]) -> str | No
             return f"fits at SCALE={larger}, {FRAME_SIZES[larger]}"
         if not trial.does_not_fit:
             return None  # it failed for another reason: no size is known to fit
-        # kept like any verdict, so that reading the build tree later says so of this directory too
-        write_atomically(REPOSITORY / trial.spec.work_root / VERDICT_FILE, trial.does_not_fit + "\n")
+        keep_verdict(trial)  # so that reading the build tree later says so of this directory too
     return None
 
 
@@ -168,5 +172,5 @@ def build_and_judge(spec: BuildSpec, env: Mapping[str, str]) -> BuildOutcome:
     if outcome.does_not_fit:
         smaller = largest_frame_that_fits(spec, env)
         outcome.does_not_fit += f"; {smaller}" if smaller else ""
-        write_atomically(REPOSITORY / spec.work_root / VERDICT_FILE, outcome.does_not_fit + "\n")
+        keep_verdict(outcome)
     return outcome
