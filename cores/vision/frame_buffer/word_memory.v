@@ -3,19 +3,22 @@
 // port (rd_clk, rd_data follows rd_addr by one edge) in independent clocks, laid out so that every block is full
 // and the read multiplexer is narrow.
 //
-// The first (WORDS / SLICE_WORDS) * SLICE_WORDS words are kept as 9-bit slices, each SLICE_WORDS deep: whole
-// 18-Kbit blocks in their 2048 x 9 mode (ECP5 DP16KD, Gowin BSRAM and Xilinx RAMB18 all have it). The rest, less
-// than a slice deep, is one memory of full width, which fills its blocks in a wide mode. Left to itself, yosys maps
-// a 36-bit memory to 512 x 36 blocks, every one a 36-bit input of the read multiplexer: 25600 x 36 takes the same
-// 50 DP16KD either way, with 1163 LUT4 as one memory and 574 as slices; 6400 x 36 takes 13 blocks, 468 against 227
-// (yosys 0.70, synth_ecp5, the whole frame_buffer).
+// The first (WORDS / SLICE_WORDS) * SLICE_WORDS words are kept in rows of SLICE_WORDS, each row in 9-bit slices:
+// whole 18-Kbit blocks in their 2048 x 9 mode (ECP5 DP16KD, Gowin BSRAM and Xilinx RAMB18 all have it). The rest,
+// less than a row deep, is one memory of full width, which fills its blocks in a wide mode. Left to itself, yosys
+// maps a 36-bit memory to 512 x 36 blocks, every one a 36-bit input of the read multiplexer.
+// The read register of a block that is not addressed is cleared (the block RAM's own output reset), so the output
+// is the OR of the rows' outputs, not a multiplexer of them. yosys 0.70, synth_ecp5 -nowidelut, word_memory alone:
+// 25600 x 36 in 50 DP16KD takes 209 LUT4 where a multiplexer of the rows took 413, and 6400 x 36 in 13 blocks 44
+// where it took 113.
 //
 // Parameters
 //   WORDS        words stored.
 //   WIDTH        bits a word.
-//   SLICE_WORDS  depth of a block in its 9-bit mode (0: one memory of full width).
+//   SLICE_WORDS  depth of a block in its 9-bit mode, a power of two (0: one memory of full width).
 //
-// Writes at or beyond WORDS are dropped. No reset: the contents are undefined until written.
+// Writes at or beyond WORDS are dropped. No reset: the contents are undefined until written. The read register of
+// each block holds the word last read from it, or zero when the last address was another block's.
 `default_nettype none
 
 module word_memory #(
@@ -33,38 +36,44 @@ module word_memory #(
     output wire [WIDTH-1:0] rd_data
 );
 
-    localparam integer BULK   = (SLICE_WORDS > 0) ? (WORDS / SLICE_WORDS) * SLICE_WORDS : 0;
+    localparam integer SW     = (SLICE_WORDS > 1) ? $clog2(SLICE_WORDS) : 1;
+    localparam integer ROWS   = (SLICE_WORDS > 0) ? WORDS / SLICE_WORDS : 0;
+    localparam integer BULK   = ROWS * SLICE_WORDS;
     localparam integer REST   = WORDS - BULK;
     localparam integer SLICES = (WIDTH + 8) / 9;
     localparam integer RW     = (REST > 1) ? $clog2(REST) : 1;
     localparam [AW:0]  BULK_END = BULK[AW:0], WORDS_END = WORDS[AW:0];
 
-    wire             wr_bulk;
-    wire [WIDTH-1:0] bulk_data, rest_data;
-    genvar s;
+    // Each block's read register is cleared when its block is not addressed, so the blocks' outputs are ORed, not
+    // multiplexed: the clear is the block RAM's own output reset.
+    wire [WIDTH-1:0] row_data [0:ROWS];
+    genvar r, s;
     generate
-        if (BULK > 0) begin : bulk
-            assign wr_bulk = {1'b0, wr_addr} < BULK_END;
+        if (SLICE_WORDS > 0 && (1 << SW) != SLICE_WORDS) begin : slice_words_not_a_power_of_two
+            $error("word_memory: SLICE_WORDS must be 0 or a power of two");
+        end
+        for (r = 0; r < ROWS; r = r + 1) begin : row
+            wire wr_here = ({1'b0, wr_addr} >> SW) == r;
+            wire rd_here = ({1'b0, rd_addr} >> SW) == r;
             for (s = 0; s < SLICES; s = s + 1) begin : slice
                 localparam integer LO = 9 * s;
                 localparam integer W  = (WIDTH - LO < 9) ? WIDTH - LO : 9;
-                reg [W-1:0] memory [0:BULK-1];
+                reg [W-1:0] memory [0:SLICE_WORDS-1];
                 reg [W-1:0] read;
                 always @(posedge wr_clk) begin
-                    if (wr_en && wr_bulk) memory[wr_addr] <= wr_data[LO +: W];
+                    if (wr_en && wr_here) memory[wr_addr[SW-1:0]] <= wr_data[LO +: W];
                 end
                 always @(posedge rd_clk) begin
-                    read <= memory[rd_addr];
+                    if (rd_here) read <= memory[rd_addr[SW-1:0]];
+                    else read <= {W{1'b0}};
                 end
-                assign bulk_data[LO +: W] = read;
+                assign row_data[r][LO +: W] = read;
             end
-        end else begin : no_bulk
-            assign wr_bulk   = 1'b0;
-            assign bulk_data = {WIDTH{1'b0}};
         end
 
         if (REST > 0) begin : rest
-            wire        wr_rest   = !wr_bulk && {1'b0, wr_addr} < WORDS_END;
+            wire        wr_rest   = {1'b0, wr_addr} >= BULK_END && {1'b0, wr_addr} < WORDS_END;
+            wire        rd_rest   = {1'b0, rd_addr} >= BULK_END;
             // Offsets below REST: the low RW bits of the difference are the difference.
             wire [RW-1:0] wr_offset = wr_addr[RW-1:0] - BULK_END[RW-1:0];
             wire [RW-1:0] rd_offset = rd_addr[RW-1:0] - BULK_END[RW-1:0];
@@ -74,23 +83,22 @@ module word_memory #(
                 if (wr_en && wr_rest) memory[wr_offset] <= wr_data;
             end
             always @(posedge rd_clk) begin
-                read <= memory[rd_offset];
+                if (rd_rest) read <= memory[rd_offset];
+                else read <= {WIDTH{1'b0}};
             end
-            assign rest_data = read;
+            assign row_data[ROWS] = read;
         end else begin : no_rest
-            assign rest_data = {WIDTH{1'b0}};
-        end
-
-        if (BULK > 0 && REST > 0) begin : both
-            reg read_rest;
-            always @(posedge rd_clk) begin
-                read_rest <= {1'b0, rd_addr} >= BULK_END;
-            end
-            assign rd_data = read_rest ? rest_data : bulk_data;
-        end else begin : one
-            assign rd_data = (BULK > 0) ? bulk_data : rest_data;
+            assign row_data[ROWS] = {WIDTH{1'b0}};
         end
     endgenerate
+
+    integer i;
+    reg [WIDTH-1:0] any;
+    always @(*) begin
+        any = {WIDTH{1'b0}};
+        for (i = 0; i <= ROWS; i = i + 1) any = any | row_data[i];
+    end
+    assign rd_data = any;
 
 endmodule
 
