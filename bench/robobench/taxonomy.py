@@ -254,6 +254,44 @@ DIAMOND: dict[str, ClassUnit] = {
     "DSP": ("dsp", "MAC16"),
 }
 
+# Lattice iCEcube2's placer (iCE40): the Device Utilization Summary's totals, and the final statistics, which count
+# the same blocks as the total named here (RAMs and ROMs are the BRAMs). A logic cell (LC) is a LUT4, a flip-flop
+# and a carry; a PLB is eight of them.
+ICECUBE2_SUMMARY: dict[str, ClassUnit] = {
+    "LogicCells": ("logic", "LC"), "PLBs": ("logic", "PLB"), "BRAMs": ("bram", "RAM4K"),
+    "IOs and GBIOs": ("io", "PIO"), "PLLs": ("pll", "PLL"), "I2Cs": ("other", "I2C"), "SPIs": ("other", "SPI"),
+    "DSPs": ("dsp", "MAC16"), "SBIOODs": ("io", "SB_IO_OD"), "RGBADRVs": ("other", "RGBA_DRV"),
+    "LEDDAIPs": ("other", "LEDDA_IP"), "LFOSCs": ("other", "LFOSC"), "HFOSCs": ("other", "HFOSC"),
+    "SPRAMs": ("bram", "SPRAM"), "FILTER50NSs": ("other", "FILTER_50NS"),
+}
+ICECUBE2_TOTALLED_BY = {
+    "Number of RAMs": "BRAMs", "Number of ROMs": "BRAMs", "Number of IOs": "IOs and GBIOs",
+    "Number of GBIOs": "IOs and GBIOs", "Number of FILTER_50NSs": "FILTER50NSs",
+    **{f"Number of {total}": total for total in ("PLLs", "I2Cs", "SPIs", "DSPs", "SBIOODs", "LEDDAIPs", "RGBADRVs",
+                                               "LFOSCs", "HFOSCs", "SPRAMs")},
+}
+ICECUBE2: dict[str, ClassUnit] = {
+    **ICECUBE2_SUMMARY,
+    **{statistic: ICECUBE2_SUMMARY[total] for statistic, total in ICECUBE2_TOTALLED_BY.items()},
+    "Number of LUTs": ("logic", "LUT4"),
+    "Number of DFFs": ("ff", "FF"),
+    "Number of DFFs packed to IO": ("ff", "PIO register"),
+    "Number of Carrys": ("carry", "SB_CARRY"),
+    "Number of GBs": ("clock_buffer", "GB"),
+    "Number of WarmBoot": ("other", "WARMBOOT"),
+}
+
+# Synplify Pro for iCE40 (iCEcube2): its totals, and the RAM primitives of iCEcube2's library, each a RAM4K block
+# in one of its aspect ratios (the other cells are the open flow's names).
+SYNPLIFY_ICE40: dict[str, ClassUnit] = {
+    "Block Rams": ("bram", "RAM4K"),
+    "Register bits not including I/Os": ("ff", "FF"),
+    "I/O Register bits": ("ff", "PIO register"),
+    "Total  LUTs": ("logic", "LUT4"),
+    **{f"SB_RAM{shape}{edges}": ("bram", "RAM4K") for shape in ("256x16", "512x8", "1024x4", "2048x2")
+       for edges in ("", "NR", "NW", "NRNW")},
+}
+
 # Vivado report_utilization (7 series names; UltraScale's CLB names too).
 VIVADO: dict[str, ClassUnit] = {
     "Slice LUTs": ("logic", "LUT6"),
@@ -349,10 +387,10 @@ def classify(native_name: str, table: dict[str, ClassUnit] = OPEN_FLOW) -> Class
     """(class, unit) of a native resource name; unknown names are ``other`` in their own unit."""
     if native_name in table:
         return table[native_name]
-    if table is OPEN_FLOW:
-        for prefix, class_unit in OPEN_FLOW_PREFIXES.items():
-            if native_name.startswith(prefix):
-                return class_unit
+    # iCE40 cell names mean the same in every report that prints them (yosys', Synplify's).
+    for prefix, class_unit in OPEN_FLOW_PREFIXES.items():
+        if native_name.startswith(prefix):
+            return class_unit
     return ("other", native_name)
 
 
@@ -371,6 +409,10 @@ DIES: dict[str, dict[ClassUnit, int]] = {
                   ("carry", "SB_CARRY"): 3520, ("bram", "RAM4K"): 20, ("pll", "PLL"): 2, ("clock_buffer", "GB"): 8},
     "iCE40HX8K": {("logic", "LC"): 7680, ("logic", "LUT4"): 7680, ("ff", "FF"): 7680,
                   ("carry", "SB_CARRY"): 7680, ("bram", "RAM4K"): 32, ("pll", "PLL"): 2, ("clock_buffer", "GB"): 8},
+    # iCE40 LP/HX family data sheet: the LP8K has the HX8K's 7680 logic cells and 32 RAM4K; its PLLs depend on
+    # the package (the CM81 has one), so no count is rated here.
+    "iCE40LP8K": {("logic", "LC"): 7680, ("logic", "LUT4"): 7680, ("ff", "FF"): 7680,
+                  ("carry", "SB_CARRY"): 7680, ("bram", "RAM4K"): 32},
     "iCE40UP5K": {("logic", "LC"): 5280, ("logic", "LUT4"): 5280, ("ff", "FF"): 5280,
                   ("bram", "RAM4K"): 30, ("bram", "SPRAM"): 4, ("dsp", "MAC16"): 8, ("pll", "PLL"): 1},
     "XC7A100T": {("logic", "LUT6"): 63400, ("ff", "FF"): 126800, ("bram", "RAMB36 tile"): 135,

@@ -21,6 +21,8 @@ from robobench.toolchain.launcher import NEXTPNR_REPORT, NEXTPNR_ROUTED
 ISE_MRP = "ise/ise14.7_xc6slx9_adc_spartan6_top_map.mrp"
 ISE_TWR = "ise/ise14.7_xc3s1200e_ov7670_vga_timing_synch.twr"
 GOWIN_PNR = "gowin/gowin1.9.8.07_gw1nr9_tangnano9k_riscv_monitor.rpt.txt"
+ICECUBE2_PLACER = "icecube2/icecube2-2020.12_ice40lp8k_fpga_led_display_sbtplacer.log"
+ICECUBE2_SYNPLIFY = "icecube2/synplify-l2016.09l_ice40lp8k_fpga_led_display_template.srr"
 RADIANT_TWR = "radiant/radiant2024.2_ice40up5k_lab3_sj_impl_1.twr"
 D = "diamond/"
 HEADLINES: dict[str, dict] = {
@@ -260,6 +262,23 @@ HEADLINES: dict[str, dict] = {
     "nextpnr/nextpnr-ice40-0.11.1_up5k_hfosc_nextpnr.log": dict(
         device=None, family="iCE40", counts={"ICESTORM_HFOSC": (1, 1), "ICESTORM_LC": (27, 5280)},
         classes={"ICESTORM_HFOSC": ("other", "HFOSC")}, fmax={"clk": (79.74, 12.0, True)}),
+    # iCEcube2's placer on an iCE40LP8K-CM81: the final statistics, each block counted once under its summary row.
+    ICECUBE2_PLACER: dict(
+        device="iCE40LP8K-CM81", family="iCE40", version="2020.12.27943", counts={
+            "LogicCells": (1030, 7680), "PLBs": (236, 960), "BRAMs": (24, 32), "IOs and GBIOs": (26, 63),
+            "PLLs": (1, 1), "Number of LUTs": (986, 7680), "Number of DFFs": (513, 7680),
+            "Number of Carrys": (120, 7680), "Number of RAMs": (24, 32), "Number of IOs": (26, None),
+            "Number of GBs": (6, None)},
+        classes={"LogicCells": ("logic", "LC"), "Number of LUTs": ("logic", "LUT4"), "BRAMs": ("bram", "RAM4K"),
+                 "Number of DFFs": ("ff", "FF")}),
+    # The same design's Synplify log: the mapper's cells, the constant drivers GND and VCC left out.
+    ICECUBE2_SYNPLIFY: dict(
+        device="iCE40LP8K-CM81", family="iCE40", version="L-2016.09L+ice40", counts={
+            "Block Rams": (24, 32), "SB_RAM2048x2": (24, 32), "Total  LUTs": (674, 7680), "SB_LUT4": (674, 7680),
+            "Register bits not including I/Os": (514, 7680), "SB_DFFER": (298, 7680), "SB_CARRY": (116, 7680),
+            "SB_IO": (26, None), "SB_GB": (6, None), "SB_PLL40_CORE": (1, None)},
+        classes={"SB_RAM2048x2": ("bram", "RAM4K"), "SB_DFFNER": ("ff", "FF"), "SB_PLL40_CORE": ("pll", "PLL")},
+        absent=("GND", "VCC")),
     "icetime/icetime_hx4k_alhambra2_apio_hardware.rpt": dict(
         device=None, family="iCE40", fmax={"critical path": (85.67, None, None)}),
     "icetime/icetime_up5k_picosoc_hardware.rpt": dict(
@@ -492,6 +511,46 @@ def test_gowin_logic_is_counted_once_in_its_parts(fixture_text) -> None:
     assert parts == {"LUT": 297, "ALU": 23, "ROM16": 0, "SSRAM(RAM16)": 0}
     assert logic.used == parts["LUT"] + parts["ALU"] + parts["ROM16"] == 320
     assert not any("," in r.native_name for r in records)  # the "--LUT,ALU,ROM16" row is not a second total
+
+
+def test_icecube2_statistics_name_the_summary_row_that_totals_them(fixture_text) -> None:
+    """The placer prints its statistics three times (input, after packing, final): the final ones are read (986
+    LUTs, not the input's 674), and a block the summary totals is counted once."""
+    records = parse_text(*fixture_text(ICECUBE2_PLACER))
+    parents = {r.native_name: r.parent for r in records}
+    assert {name: parents[name] for name in ("Number of RAMs", "Number of ROMs", "Number of IOs", "Number of GBIOs",
+                                            "Number of PLLs", "Number of LUTs")} == {
+        "Number of RAMs": "BRAMs", "Number of ROMs": "BRAMs", "Number of IOs": "IOs and GBIOs",
+        "Number of GBIOs": "IOs and GBIOs", "Number of PLLs": "PLLs", "Number of LUTs": None}
+    assert [r.used for r in records if r.native_name == "Number of LUTs"] == [986]
+    assert not any(r.resource == "fmax_mhz" for r in records)  # the placement estimate is not an Fmax
+
+
+def test_synplify_cells_name_the_total_that_counts_them(fixture_text) -> None:
+    records = parse_text(*fixture_text(ICECUBE2_SYNPLIFY))
+    totals = {r.native_name: r.used for r in records if r.parent is None and r.resource in ("ff", "bram", "logic")}
+    for total, used in totals.items():
+        children = [r.used for r in records if r.parent == total]
+        assert sum(children) == used or not children, total
+    assert sum(r.used for r in records if r.native_name.startswith("SB_DFF")) == totals[
+        "Register bits not including I/Os"] == 514
+    lines = fixture_text(ICECUBE2_SYNPLIFY)[0].splitlines(keepends=True)
+    mapped = next(n for n, line in enumerate(lines) if line.startswith("Mapper successful!"))
+    with pytest.raises(ParseError, match=r"expected the mapper's closing 'Mapper successful!', found end of file"):
+        parse_text("".join(lines[:mapped]), fixture_text(ICECUBE2_SYNPLIFY)[1])
+
+
+def test_an_icecube2_placer_log_cut_after_its_summary_is_read_with_a_note(fixture_text) -> None:
+    text, path = fixture_text(ICECUBE2_PLACER)
+    lines = text.splitlines(keepends=True)
+    summary_end = next(n for n, line in enumerate(lines) if line.startswith("####"))
+    with pytest.warns(ReportNote, match=rf"sbtplacer\.log:{summary_end}: cut after its 'Device Utilization Summary'"):
+        cut = parse_text("".join(lines[:summary_end]), path)
+    assert cut == parse_text(text, path)
+    statistics = next(n for n, line in enumerate(lines) if line.strip() == "Final Design Statistics")
+    with pytest.raises(ParseError, match=rf"sbtplacer\.log:{statistics + 5}: expected the 'Device Utilization "
+                                         r"Summary' after the 'Final Design Statistics', found end of file"):
+        parse_text("".join(lines[:statistics + 4]), path)
 
 
 def test_ise_breakdowns_name_the_total_they_break_down(fixture_text) -> None:

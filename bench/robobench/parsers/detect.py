@@ -16,7 +16,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from robobench.errors import ParseError, RobobenchError
-from robobench.parsers import builddir, gowin, icetime, ise, lattice, nextpnr, quartus, vivado, yosys
+from robobench.parsers import builddir, gowin, icecube2, icetime, ise, lattice, nextpnr, quartus, vivado, yosys
 from robobench.parsers.common import ReportNote, with_device
 from robobench.records import Record
 from robobench.taxonomy import device_key, family_of
@@ -68,10 +68,12 @@ READERS = [
            and gowin.TITLE in h, gowin.parse_pnr_report),
     Reader("GOWIN EDA timing report", lambda n, h: gowin.TIMING_TITLE in h[:400]
            and "Gowin Semiconductor Corporation" in h, gowin.parse_timing_report),
+    Reader("iCEcube2 placer log", lambda n, h: icecube2.TITLE in h, icecube2.parse_placer_log),
+    Reader("Synplify log", lambda n, h: bool(icecube2.SYNPLIFY_TITLE.match(h)), icecube2.parse_synplify_srr),
     Reader("icetime report", lambda n, h: icetime.TITLE in h[:300], icetime.parse_report),
 ]
-REPORT_SUFFIXES = ".mrp .par .twr .rpt .rpt.txt .summary .log _stat.json report.json routed.json _tr_content.html"
-REPORT_NAMES = re.compile(r"(\.(mrp|par|twr|rpt|rpt\.txt|summary|log)|_stat\.json|report\.json|routed\.json|"
+REPORT_SUFFIXES = ".mrp .par .twr .srr .rpt .rpt.txt .summary .log _stat.json report.json routed.json _tr_content.html"
+REPORT_NAMES = re.compile(r"(\.(mrp|par|twr|srr|rpt|rpt\.txt|summary|log)|_stat\.json|report\.json|routed\.json|"
                           r"_tr_content\.html)$")
 
 
