@@ -4,9 +4,10 @@ per block with how many instances the app holds and what one instance takes, its
 
     python -m robobench.measure_blocks [--target ulx3s_vga] [APP ...]
 
-Reads each build's EDAM (files, top, parameters) from the directory `robobench run` leaves in build/, so run that
-first. Kept apart, blocks are not optimized across their ports: their cells add up to more than the flattened
-build's, which the table prints beside them. Prints the tables and writes reports/blocks.md with the tool version.
+Reads each build's EDAM (files, top, parameters, yosys_synth_options) from the directory `robobench run` leaves in
+build/, so run that first. Kept apart, blocks are not optimized across their ports: their cells add up to more than
+the flattened build's, which the table prints beside them. Prints the tables and writes reports/blocks.md with the
+tool version.
 """
 
 from __future__ import annotations
@@ -126,9 +127,10 @@ def synthesize(work_root: Path) -> dict:
     kinds = {k: v["paramtype"] for k, v in edam["parameters"].items()}
     defines = [f"-D{k}" if v is True else f"-D{k}={v}" for k, v in parameters.items() if kinds[k] == "vlogdefine"]
     chparam = " ".join(f"-set {k} {v}" for k, v in parameters.items() if kinds[k] == "vlogparam")
+    options = " ".join(edam.get("flow_options", {}).get("yosys_synth_options", []))  # the build's own (-nowidelut)
     script = (f"read_verilog {' '.join(defines)} {' '.join('-I' + i for i in includes)} {' '.join(sources)}; "
               + (f"chparam {chparam} {edam['toplevel']}; " if chparam else "")
-              + f"synth_ecp5 -top {edam['toplevel']} -noflatten; tee -q -o {{stat}} stat -json")
+              + f"synth_ecp5 -top {edam['toplevel']} {options} -noflatten; tee -q -o {{stat}} stat -json")
     # The statistics are removed once read: left in the build's directory, `robobench parse build/` would read them
     # as the build's. YoWASP's yosys sees only its working directory, so they are written below it.
     with tempfile.TemporaryDirectory(dir=work_root, prefix=".blocks-") as scratch:
@@ -157,8 +159,9 @@ def main() -> None:
     lines = ["# The apps' logic by block", "",
              f"Measured by `python -m robobench.measure_blocks --target {args.target}` on {describe()}, "
              f"{time.strftime('%Y-%m-%d')}, with {version.stdout.strip()}: `synth_ecp5 -noflatten` of each "
-             "build's own files and parameters. Kept apart, blocks are not optimized across their ports, so they "
-             "add up to more cells than the flattened build; each block's cells include its own sub-blocks.", ""]
+             "build's own files, parameters and synthesis options. Kept apart, blocks are not optimized across their "
+             "ports, so they add up to more cells than the flattened build; each block's cells include its own "
+             "sub-blocks.", ""]
     for app in args.apps:
         work_root = REPOSITORY / load_spec(f"fpga-robotics:apps:{app}", args.target).work_root
         rows = table(synthesize(work_root), flat_counts(work_root))
