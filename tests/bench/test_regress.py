@@ -126,11 +126,13 @@ def test_a_clock_nextpnr_renamed_is_still_compared(gate) -> None:
 
 
 def test_a_leaf_core_changed_by_hand_fails(gate) -> None:
-    """The issue's reproduction: pwm's LUT4 from 19 to 999 in a yosys-only results table."""
+    """The issue's reproduction: pwm's LUT4 (19 then, the baseline's count now) to 999 in a yosys-only table."""
     run = BASELINE[BASELINE["design"] == "pwm"].copy()
-    run.loc[(run["native_name"] == "LUT4") & (run["target"] == "synth_ecp5"), "used"] = 999
+    lut4 = (run["native_name"] == "LUT4") & (run["target"] == "synth_ecp5")
+    before = int(float(run.loc[lut4, "used"].iloc[0]))
+    run.loc[lut4, "used"] = 999
     status, report = gate(run)
-    assert status == 1 and "| regression | pwm | synth_ecp5 | yosys | logic | LUT4 |  | 19 | 999 |" in report
+    assert status == 1 and f"| regression | pwm | synth_ecp5 | yosys | logic | LUT4 |  | {before} | 999 |" in report
 
 
 def test_improvements_and_noise_pass() -> None:
@@ -160,8 +162,8 @@ def test_a_gate_that_compares_nothing_fails_unless_a_rule_allows_it(gate) -> Non
     run["tool_version"] = "0.71"  # a newer yosys measured every metric, the stage timings too
     status, report = gate(run)
     assert status == 1, report
-    others = len(regress.compare(BASELINE, BASELINE, RULES)) + len(DIAMOND) - 14  # every other build's metric
-    assert "**nothing compared: 14 metrics incomparable because the tool versions differ (yosys  -> 0.71, " \
+    others = len(regress.compare(BASELINE, BASELINE, RULES)) + len(DIAMOND) - len(run)  # every other build's
+    assert f"**nothing compared: {len(run)} metrics incomparable because the tool versions differ (yosys  -> 0.71, " \
            f"yosys 0.70 -> 0.71); {others} metrics of builds this run did not run**" in report
     rules = (BASELINE_DIR / "rules.toml").read_text() + "\n[gate]\nallow_nothing_compared = true\n"
     status, report = gate(run, rules)
