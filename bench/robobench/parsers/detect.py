@@ -73,8 +73,7 @@ READERS = [
     Reader("icetime report", lambda n, h: icetime.TITLE in h[:300], icetime.parse_report),
 ]
 REPORT_SUFFIXES = ".mrp .par .twr .srr .rpt .rpt.txt .summary .log _stat.json report.json routed.json _tr_content.html"
-REPORT_NAMES = re.compile(r"(\.(mrp|par|twr|srr|rpt|rpt\.txt|summary|log)|_stat\.json|report\.json|routed\.json|"
-                          r"_tr_content\.html)$")
+REPORT_NAMES = re.compile("(" + "|".join(map(re.escape, REPORT_SUFFIXES.split())) + ")$")
 
 
 def read_text(path: Path) -> str:

@@ -16,10 +16,11 @@ so); the routed design's Fmax is in the timer's report (``sbt/outputs/timer/<top
 the summary, without ``Placement of design completed successfully``, is read with a note.
 
 The Synplify log (``<implementation>/<project>.srr``): the mapper's last ``Resource Usage Report``, its cells by type
-(``SB_LUT4         674 uses``; the constant drivers GND and VCC are no hardware) and its totals, which the cells
-they count name as parent: ``Block Rams : 24 of 32`` the SB_RAM cells, ``Register bits not including I/Os`` the
-flip-flops, ``Total  LUTs`` the SB_LUT4. Its part is the ``Mapping to part:`` name (``ice40lp8kcm81``), its version
-the ``#Build:`` line's. Its timing report is Synplify's estimate before place and route (it says so): not read.
+(``SB_LUT4         674 uses``; the constant drivers GND and VCC are no hardware) and its totals, which the cells of
+their class and unit name as parent: ``Block Rams : 24 of 32`` the SB_RAM cells, ``Register bits not including
+I/Os`` the flip-flops, ``Total  LUTs`` the SB_LUT4. Its part is the ``Mapping to part:`` name (``ice40lp8kcm81``),
+its version the ``#Build:`` line's. Its timing report is Synplify's estimate before place and route (it says so):
+not read.
 """
 
 from __future__ import annotations
@@ -29,7 +30,7 @@ import re
 from robobench.errors import ParseError
 from robobench.parsers.common import RecordMaker, note, number, report_lines, require_complete
 from robobench.records import Record
-from robobench.taxonomy import ICECUBE2, ICECUBE2_TOTALLED_BY, OPEN_FLOW, SYNPLIFY_ICE40
+from robobench.taxonomy import ICECUBE2, ICECUBE2_TOTALLED_BY, OPEN_FLOW, SYNPLIFY_ICE40, classify
 
 TITLE = "Lattice Semiconductor Corporation  Placer"
 STATISTICS = "Final Design Statistics"
@@ -42,6 +43,16 @@ MARKET_NAME = re.compile(r"--deviceMarketName\s+(?P<device>\S+)")
 PACKAGE = re.compile(r"--package\s+(?P<package>\S+)")
 
 
+def _found(lines: list[str], index: int) -> str:
+    """What a ParseError says it found at ``index``: the line's start, or the end of the file."""
+    return repr(lines[index][:40]) if index < len(lines) else "end of file"
+
+
+def _last(lines: list[str], is_it) -> int | None:
+    """The index of the last line ``is_it`` accepts: a report printed more than once is read at its final print."""
+    return next((i for i in range(len(lines) - 1, -1, -1) if is_it(lines[i])), None)
+
+
 def _rows(lines: list[str], start: int, path: str) -> tuple[list[tuple[int, str, str]], int]:
     """The indented ``name : value`` rows after the heading at ``start``: (line number, name, value), and the index
     of the first line after them."""
@@ -51,8 +62,7 @@ def _rows(lines: list[str], start: int, path: str) -> tuple[list[tuple[int, str,
         rows.append((index + 1, row.group("name"), row.group("value")))
         index += 1
     if not rows:
-        found = repr(lines[index][:40]) if index < len(lines) else "end of file"
-        raise ParseError(path, index + 1, f"'name : value' rows under {lines[start].strip()!r}", found)
+        raise ParseError(path, index + 1, f"'name : value' rows under {lines[start].strip()!r}", _found(lines, index))
     return rows, index
 
 
@@ -68,13 +78,12 @@ def parse_placer_log(text: str, path: str) -> list[Record]:
     if market:
         device = market.group("device") + (f"-{package.group('package')}" if package else "")
     maker = RecordMaker(path, "icecube2", release, device, ICECUBE2, family="iCE40")
-    start = next((i for i in range(len(lines) - 1, -1, -1) if lines[i].strip() == STATISTICS), None)
+    start = _last(lines, lambda line: line.strip() == STATISTICS)
     if start is None:
         raise ParseError(path, len(lines), f"the placer's {STATISTICS!r}", "end of file")
     statistics, after = _rows(lines, start, path)
     if after >= len(lines) or lines[after].strip() != SUMMARY:
-        found = repr(lines[after][:40]) if after < len(lines) else "end of file"
-        raise ParseError(path, after + 1, f"the {SUMMARY!r} after the {STATISTICS!r}", found)
+        raise ParseError(path, after + 1, f"the {SUMMARY!r} after the {STATISTICS!r}", _found(lines, after))
     summary, _ = _rows(lines, after, path)
     records: list[Record] = []
     totals = set()
@@ -104,27 +113,18 @@ CONSTANTS = {"GND", "VCC"}
 SYNPLIFY_END = "Mapper successful!"
 
 
-def _parent_total(cell: str) -> str | None:
-    if cell.startswith("SB_RAM"):
-        return "Block Rams"
-    if cell.startswith("SB_DFF"):
-        return "Register bits not including I/Os"
-    return "Total  LUTs" if cell == "SB_LUT4" else None
-
-
 def parse_synplify_srr(text: str, path: str) -> list[Record]:
     require_complete(text, path)
     lines = report_lines(text)
     title = SYNPLIFY_TITLE.match(lines[0])
     if title is None:
         raise ParseError(path, 1, "'#Build: Synplify ... , Build'", repr(lines[0][:40]))
-    start = next((i for i in range(len(lines) - 1, -1, -1) if RESOURCE_USAGE.match(lines[i])), None)
+    start = _last(lines, RESOURCE_USAGE.match)
     if start is None:
         raise ParseError(path, len(lines), "the mapper's 'Resource Usage Report for <top>'", "end of file")
     part = MAPPED_PART.match(lines[start + 1]) if start + 1 < len(lines) else None
     if part is None:
-        found = repr(lines[start + 1][:40]) if start + 1 < len(lines) else "end of file"
-        raise ParseError(path, start + 2, "'Mapping to part: <part>'", found)
+        raise ParseError(path, start + 2, "'Mapping to part: <part>'", _found(lines, start + 1))
     ice40 = ICE40_PART.match(part.group("part"))
     device = f"iCE40{ice40.group('series').upper()}-{ice40.group('package').upper()}" if ice40 else None
     maker = RecordMaker(path, "synplify", title.group("version"), device, {**OPEN_FLOW, **SYNPLIFY_ICE40},
@@ -146,6 +146,6 @@ def parse_synplify_srr(text: str, path: str) -> list[Record]:
         raise ParseError(path, len(lines), f"the mapper's closing {SYNPLIFY_END!r}", "end of file")
     if not cells:
         raise ParseError(path, start + 4, "'<cell>  N uses' rows of the Cell usage", "none")
-    named = {record.native_name for record in totals}
-    return totals + [maker.count(name, used, parent=parent if (parent := _parent_total(name)) in named else None)
-                     for name, used in cells]
+    # A cell counts toward the total of its own class and unit (SB_RAM2048x2 and Block Rams are both RAM4K).
+    total_of = {(record.resource, record.unit): record.native_name for record in totals}
+    return totals + [maker.count(name, used, parent=total_of.get(classify(name, maker.table))) for name, used in cells]
