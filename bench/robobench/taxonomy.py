@@ -289,6 +289,17 @@ ICECUBE2: dict[str, ClassUnit] = {
     "Number of WarmBoot": ("other", "WARMBOOT"),
 }
 
+# iCEcube2's flow report (<top>_sbt.rpt): its Logic Resource Utilization rows, by the names it prints.
+ICECUBE2_REPORT: dict[str, ClassUnit] = {
+    **{name: ICECUBE2_SUMMARY[name] for name in ("SPIs", "I2Cs", "HFOSCs", "LFOSCs", "DSPs", "SPRAMs", "PLLs")},
+    "Total Logic Cells": ("logic", "LC"), "Combinational Logic Cells": ("logic", "LC"),
+    "Sequential Logic Cells": ("logic", "LC"), "Logic Tiles": ("logic", "PLB"), "LUTs": ("logic", "LUT4"),
+    "Logic Registers": ("ff", "FF"), "IO Registers": ("ff", "PIO register"), "Block RAMs": ("bram", "RAM4K"),
+    "Warm Boots": ("other", "WARMBOOT"), "RGBA_DRVs": ("other", "RGBA_DRV"), "LEDDA_IPs": ("other", "LEDDA_IP"),
+    "FILTER_50NSs": ("other", "FILTER_50NS"), "Pins": ("io", "PIO"), "Input Pins": ("io", "PIO"),
+    "Output Pins": ("io", "PIO"), "InOut Pins": ("io", "PIO"), "Global Buffers": ("clock_buffer", "GB"),
+}
+
 # Synplify Pro for iCE40 (iCEcube2): its totals, and the RAM primitives of iCEcube2's library, each a RAM4K block
 # in one of its aspect ratios (the other cells are the open flow's names).
 SYNPLIFY_ICE40: dict[str, ClassUnit] = {

@@ -23,6 +23,8 @@ ISE_TWR = "ise/ise14.7_xc3s1200e_ov7670_vga_timing_synch.twr"
 GOWIN_PNR = "gowin/gowin1.9.8.07_gw1nr9_tangnano9k_riscv_monitor.rpt.txt"
 ICECUBE2_PLACER = "icecube2/icecube2-2020.12_ice40lp8k_fpga_led_display_sbtplacer.log"
 ICECUBE2_SYNPLIFY = "icecube2/synplify-l2016.09l_ice40lp8k_fpga_led_display_template.srr"
+ICECUBE2_REPORT = "icecube2/icecube2-2020.12_ice40lp8k_usb_cdc_loopback_sbt.rpt"
+ICECUBE2_TIMER = "icecube2/icecube2-2020.12_ice40lp8k_usb_cdc_loopback_timing.rpt"
 RADIANT_TWR = "radiant/radiant2024.2_ice40up5k_lab3_sj_impl_1.twr"
 D = "diamond/"
 HEADLINES: dict[str, dict] = {
@@ -289,6 +291,28 @@ HEADLINES: dict[str, dict] = {
             "SB_IO": (26, None), "SB_GB": (6, None), "SB_PLL40_CORE": (1, None)},
         classes={"SB_RAM2048x2": ("bram", "RAM4K"), "SB_DFFNER": ("ff", "FF"), "SB_PLL40_CORE": ("pll", "PLL")},
         absent=("GND", "VCC")),
+    # iCEcube2's flow report after routing: 1156 logic cells of 7680 (752 combinational + 404 sequential), the LUT4s
+    # in them, and the pins, printed by direction only: 1 input + 2 output + 2 inout = 5 of the CM81's 63.
+    ICECUBE2_REPORT: dict(
+        device="iCE40LP8K-CM81", family="iCE40", version="2020.12.27943", counts={
+            "Total Logic Cells": (1156, 7680), "Combinational Logic Cells": (752, 7680), "LUTs": (1154, 7680),
+            "Logic Tiles": (240, 960), "Logic Registers": (404, 7680), "IO Registers": (0, 1280),
+            "Block RAMs": (0, 32), "Pins": (5, 63), "InOut Pins": (2, 63), "Global Buffers": (7, 8), "PLLs": (1, 1)},
+        classes={"Total Logic Cells": ("logic", "LC"), "LUTs": ("logic", "LUT4"), "Logic Tiles": ("logic", "PLB"),
+                 "Block RAMs": ("bram", "RAM4K"), "Pins": ("io", "PIO"), "Global Buffers": ("clock_buffer", "GB")}),
+    # An iCE40 UltraPlus: its hard blocks (SPRAM, DSP, oscillators, the RGB driver) as rows of their own.
+    "icecube2/icecube2-2020.12_ice40up5k_usb_cdc_soc_sbt.rpt": dict(
+        device="iCE40UP5K-UWG30", family="iCE40", version="2020.12.27943", counts={
+            "Total Logic Cells": (1384, 5280), "Block RAMs": (0, 30), "SPRAMs": (0, 4), "DSPs": (0, 8),
+            "HFOSCs": (0, 1), "RGBA_DRVs": (1, 1), "Pins": (4, 21)},
+        classes={"SPRAMs": ("bram", "SPRAM"), "DSPs": ("dsp", "MAC16"), "HFOSCs": ("other", "HFOSC"),
+                 "RGBA_DRVs": ("other", "RGBA_DRV")}),
+    # The timer's routed Fmax per clock against its target; the input clock and the PLL's PLLOUTCORE print N/A (no
+    # timing path on them), so they have none.
+    ICECUBE2_TIMER: dict(
+        device="iCE40LP8K", family="iCE40", version="2020.12.27943",
+        fmax={"clk_app": (209.05, 191.94, True), "clk_usb": (89.49, 48.01, True)},
+        absent=("clk", "u_pll/PLLOUTCORE")),
     "icetime/icetime_hx4k_alhambra2_apio_hardware.rpt": dict(
         device=None, family="iCE40", fmax={"critical path": (85.67, None, None)}),
     "icetime/icetime_up5k_picosoc_hardware.rpt": dict(
@@ -562,6 +586,27 @@ def test_an_icecube2_placer_log_cut_after_its_summary_is_read_with_a_note(fixtur
     with pytest.raises(ParseError, match=rf"sbtplacer\.log:{statistics + 5}: expected the 'Device Utilization "
                                          r"Summary' after the 'Final Design Statistics', found end of file"):
         parse_text("".join(lines[:statistics + 4]), path)
+
+
+def test_icecube2_report_parts_sum_to_the_total_that_names_them(fixture_text) -> None:
+    records = parse_text(*fixture_text(ICECUBE2_REPORT))
+    for total in ("Total Logic Cells", "Pins"):
+        parts = [r.used for r in records if r.parent == total]
+        assert len(parts) in (2, 3) and sum(parts) == next(r.used for r in records if r.native_name == total)
+    assert not any(r.parent for r in records if r.native_name not in (
+        "Combinational Logic Cells", "Sequential Logic Cells", "Input Pins", "Output Pins", "InOut Pins"))
+
+
+@pytest.mark.parametrize("relative, cut_after", [
+    (ICECUBE2_REPORT, "        Output Pins:"),  # an InOut pin short: the Pins total would be wrong
+    (ICECUBE2_TIMER, "Clock: clk_usb"),  # one clock of the four printed
+])
+def test_an_icecube2_report_cut_inside_its_table_is_refused(fixture_text, relative: str, cut_after: str) -> None:
+    text, path = fixture_text(relative)
+    lines = text.splitlines(keepends=True)
+    end = next(n for n, line in enumerate(lines) if line.startswith(cut_after)) + 1
+    with pytest.raises(ParseError, match=rf"{relative.split('/')[1]}:{end + 1}: expected "):
+        parse_text("".join(lines[:end]), path)
 
 
 def test_ise_breakdowns_name_the_total_they_break_down(fixture_text) -> None:

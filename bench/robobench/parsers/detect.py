@@ -69,6 +69,8 @@ READERS = [
     Reader("GOWIN EDA timing report", lambda n, h: gowin.TIMING_TITLE in h[:400]
            and "Gowin Semiconductor Corporation" in h, gowin.parse_timing_report),
     Reader("iCEcube2 placer log", lambda n, h: icecube2.TITLE in h, icecube2.parse_placer_log),
+    Reader("iCEcube2 flow report", lambda n, h: icecube2.REPORT_TITLE in h[:300], icecube2.parse_flow_report),
+    Reader("iCEcube2 timing report", lambda n, h: icecube2.TIMER_TITLE in h[:300], icecube2.parse_timing_report),
     Reader("Synplify log", lambda n, h: bool(icecube2.SYNPLIFY_TITLE.match(h)), icecube2.parse_synplify_srr),
     Reader("icetime report", lambda n, h: icetime.TITLE in h[:300], icetime.parse_report),
 ]

@@ -12,8 +12,19 @@ their summary row as parent (``Number of RAMs`` and ``Number of ROMs`` are the `
 given, the version its ``Release:`` line.
 
 Not read: the placer's "Placement Timing Summary", which is an estimate from placement before routing (the log says
-so); the routed design's Fmax is in the timer's report (``sbt/outputs/timer/<top>_timing.rpt``). A log cut after
-the summary, without ``Placement of design completed successfully``, is read with a note.
+so); the routed design's Fmax is in the timer's report (below). A log cut after the summary, without ``Placement of
+design completed successfully``, is read with a note.
+
+The flow's report (``sbt/outputs/<top>_sbt.rpt``, "iCEcube Report"), written after routing: its ``Logic Resource
+Utilization``, rows ``Block RAMs:   0   out of   32   0%`` and one ``Total Logic Cells: 1156/7680``, which the
+combinational and sequential cells it is made of name as parent. The pins are printed only by direction (input,
+output, inout, each out of the package's pins): their sum is the ``Pins`` heading's count, which the three name as
+parent. Of its ``Design statistics`` only ``LUTs`` is read (the LUT4s in the logic cells); the others repeat the
+utilisation. The part is ``Device`` and ``Package``; the version the header's.
+
+The timer's report (``sbt/outputs/timer/<top>_timing.rpt``, "iCEcube Static Timer"): the routed design's Fmax per
+clock from its ``Clock Frequency Summary`` (``Clock: clk_usb | Frequency: 89.49 MHz | Target: 48.01 MHz |``), the
+target as the constraint. A clock the timer found no path on prints ``N/A``: it has no Fmax.
 
 The Synplify log (``<implementation>/<project>.srr``): the mapper's last ``Resource Usage Report``, its cells by type
 (``SB_LUT4         674 uses``; the constant drivers GND and VCC are no hardware) and its totals, which the cells of
@@ -30,7 +41,15 @@ import re
 from robobench.errors import ParseError
 from robobench.parsers.common import RecordMaker, note, number, report_lines, require_complete
 from robobench.records import Record
-from robobench.taxonomy import CONSTANT_DRIVERS, ICECUBE2, ICECUBE2_TOTALLED_BY, OPEN_FLOW, SYNPLIFY_ICE40, classify
+from robobench.taxonomy import (
+    CONSTANT_DRIVERS,
+    ICECUBE2,
+    ICECUBE2_REPORT,
+    ICECUBE2_TOTALLED_BY,
+    OPEN_FLOW,
+    SYNPLIFY_ICE40,
+    classify,
+)
 
 TITLE = "Lattice Semiconductor Corporation  Placer"
 STATISTICS = "Final Design Statistics"
@@ -93,11 +112,13 @@ def parse_placer_log(text: str, path: str) -> list[Record]:
             raise ParseError(path, line, f"'used/available' for {name!r}", repr(value[:40]))
         totals.add(name)
         records.append(maker.count(name, float(used_of.group("used")), float(used_of.group("available"))))
+    finished = FINISHED in lines
     for line, name, value in statistics:
         parent = ICECUBE2_TOTALLED_BY.get(name)
+        # A log cut inside the summary may have lost the row that totals a statistic: the statistic still names it.
         records.append(maker.count(name, number(value, path, line, f"a count for {name!r}"),
-                                   parent=parent if parent in totals else None))
-    if FINISHED not in lines:
+                                   parent=parent if parent in totals or not finished else None))
+    if not finished:
         note(path, len(lines), f"cut after its {SUMMARY!r} (no {FINISHED!r}): read to that summary")
     return records
 
@@ -148,3 +169,110 @@ def parse_synplify_srr(text: str, path: str) -> list[Record]:
     # A cell counts toward the total of its own class and unit (SB_RAM2048x2 and Block Rams are both RAM4K).
     total_of = {(record.resource, record.unit): record.native_name for record in totals}
     return totals + [maker.count(name, used, parent=total_of.get(classify(name, maker.table))) for name, used in cells]
+
+
+REPORT_TITLE = "* iCEcube Report"
+HEADER_VERSION = re.compile(r"^[*#] Version:\s+(?P<version>\S+)\s*$")
+DEVICE_INFO = re.compile(r"^\s+(?P<key>Device|Package):\s+(?P<value>\S+)\s*$")
+UTILIZATION = "Logic Resource Utilization:"
+OUT_OF = re.compile(r"^(?P<indent>\s+)(?P<name>[A-Za-z][^:]*?):\s*(?:(?P<used>\d+)\s+out of\s+(?P<available>\d+)\b.*"
+                    r"|(?P<total>\d+)/(?P<total_available>\d+))?\s*$")
+LUTS = re.compile(r"^\s+LUTs:\s+(?P<used>\d+)\s*$")
+PIN_TOTAL = "Pins"
+LOGIC_CELLS = "Total Logic Cells"
+
+
+def _header_version(lines: list[str]) -> str | None:
+    return next((m.group("version") for m in map(HEADER_VERSION.match, lines[:20]) if m), None)
+
+
+def parse_flow_report(text: str, path: str) -> list[Record]:
+    require_complete(text, path)
+    lines = report_lines(text)
+    if REPORT_TITLE not in lines[:6]:
+        raise ParseError(path, 1, repr(REPORT_TITLE), repr(lines[0][:40]))
+    info = {m.group("key"): m.group("value") for m in map(DEVICE_INFO.match, lines) if m}
+    if "Device" not in info:
+        raise ParseError(path, len(lines), "'Device Info:' with its 'Device:' line", "end of file")
+    device = info["Device"] + (f"-{info['Package']}" if "Package" in info else "")
+    maker = RecordMaker(path, "icecube2", _header_version(lines), device, ICECUBE2_REPORT, family="iCE40")
+    start = next((i for i, line in enumerate(lines) if line.strip() == UTILIZATION), None)
+    if start is None:
+        raise ParseError(path, len(lines), repr(UTILIZATION), "end of file")
+    records: list[Record] = []
+    pins: list[tuple[int, str, float, float]] = []
+    totals: set[str] = set()
+    index = start + 2  # past the heading's underline
+    while index < len(lines) and (row := OUT_OF.match(lines[index])):
+        name = row.group("name")
+        if row.group("total"):
+            totals.add(name)
+            records.append(maker.count(name, float(row.group("total")), float(row.group("total_available"))))
+        elif row.group("used"):
+            counted = (index + 1, name, float(row.group("used")), float(row.group("available")))
+            if name.endswith(" Pins"):
+                pins.append(counted)
+            else:  # the combinational and sequential cells are the total's parts
+                parent = LOGIC_CELLS if name.endswith(" Logic Cells") and LOGIC_CELLS in totals else None
+                records.append(maker.count(name, counted[2], counted[3], parent=parent))
+        index += 1
+    # The section ends at a blank line before the next heading: a file cut inside it is not read as complete.
+    if index + 1 >= len(lines) or lines[index].strip() or not lines[index + 1].strip():
+        raise ParseError(path, index + 1, f"the end of the {UTILIZATION!r} rows and the next section",
+                         _found(lines, index))
+    if not records:
+        raise ParseError(path, start + 3, f"'name: N out of M' rows under {UTILIZATION!r}", _found(lines, start + 2))
+    if pins:
+        packages = {available for _, _, _, available in pins}
+        records.append(maker.count(PIN_TOTAL, sum(used for _, _, used, _ in pins),
+                                   packages.pop() if len(packages) == 1 else None))
+        records += [maker.count(name, used, available, parent=PIN_TOTAL) for _, name, used, available in pins]
+    luts = next((m for m in map(LUTS.match, lines[:start]) if m), None)
+    if luts:
+        records.append(maker.count("LUTs", float(luts.group("used"))))
+    return records
+
+
+TIMER_TITLE = "# iCEcube Static Timer"
+POWER_GRADE = re.compile(r"^Device, Power Grade:\s+(?P<die>\w+),")
+FREQUENCY_SUMMARY = "1::Clock Frequency Summary"
+FREQUENCY_SUMMARY_END = "End of Clock Frequency Summary"
+NUMBER_OF_CLOCKS = re.compile(r"^Number of clocks:\s+(?P<count>\d+)\s*$")
+CLOCK = re.compile(r"^Clock:\s+(?P<name>\S.*?)\s+\|\s+(?:Frequency:\s+(?P<fmax>\d+(?:\.\d+)?) MHz|N/A)\s+\|"
+                   r"\s+Target:\s+(?P<target>\d+(?:\.\d+)?) MHz\s+\|\s*$")
+
+
+def parse_timing_report(text: str, path: str) -> list[Record]:
+    require_complete(text, path)
+    lines = report_lines(text)
+    if TIMER_TITLE not in lines[:6]:
+        raise ParseError(path, 1, repr(TIMER_TITLE), repr(lines[0][:40]))
+    grade = next((m for m in map(POWER_GRADE.match, lines[:40]) if m), None)
+    maker = RecordMaker(path, "icecube2", _header_version(lines), f"iCE40{grade.group('die')}" if grade else None,
+                        ICECUBE2_REPORT, family="iCE40")
+    # The table of contents names the summary too (indented by a tab): the section's heading is the other line.
+    start = next((i for i, line in enumerate(lines) if line.strip() == FREQUENCY_SUMMARY and not line.startswith("\t")),
+                 None)
+    if start is None:
+        raise ParseError(path, len(lines), f"the {FREQUENCY_SUMMARY!r} section", "end of file")
+    at = start + 2
+    count = NUMBER_OF_CLOCKS.match(lines[at]) if at < len(lines) else None
+    if count is None:
+        raise ParseError(path, at + 1, "'Number of clocks: N'", _found(lines, at))
+    clocks = []
+    for index in range(at + 1, at + 1 + int(count.group("count"))):
+        clock = CLOCK.match(lines[index]) if index < len(lines) else None
+        if clock is None:
+            raise ParseError(path, index + 1, "'Clock: <name> | Frequency: F MHz | Target: T MHz |' (or N/A)",
+                             _found(lines, index))
+        clocks.append(clock)
+    after = at + 1 + len(clocks)  # a blank line, the rule, then the section's end
+    if not any(lines[i].strip() == FREQUENCY_SUMMARY_END for i in range(after, min(after + 3, len(lines)))):
+        raise ParseError(path, after + 1, repr(FREQUENCY_SUMMARY_END), _found(lines, after))
+    records = []
+    for clock in clocks:
+        if clock.group("fmax") is None:
+            continue  # no timing path on this clock: no Fmax
+        fmax, target = float(clock.group("fmax")), float(clock.group("target"))
+        records.append(maker.fmax(clock.group("name"), clock.group("name"), fmax, target, fmax >= target))
+    return records
