@@ -145,6 +145,15 @@ def programs_no_board(line: str, board: str) -> Callable[[Path], None]:
     return check
 
 
+def programs_a_file_no_board(line: str, board: str) -> Callable[[Path], None]:
+    """The programming command given a bitstream file instead of building: the same board, loader and line."""
+    def check(tmp_path: Path) -> None:
+        bitstream = tmp_path / "app.bit"
+        bitstream.write_text("not a bitstream\n")
+        programs_no_board(f"{line} --bitstream {bitstream}", board)(tmp_path)
+    return check
+
+
 def dry_run_tangnano(_: Path) -> None:
     done = succeeds(".venv/bin/robobench program follower_1cam --target tangnano20k --dry-run")
     assert done.stdout.split()[1:4] == ["-b", "tangnano20k", "-m"]
@@ -201,6 +210,11 @@ COMMANDS: dict[str, Callable[[Path], None]] = {
     ".venv/bin/robobench program self_balancing --target alhambra2":
         programs_no_board(".venv/bin/robobench program self_balancing --target alhambra2", "Alhambra II"),
     ".venv/bin/robobench program follower_1cam --target tangnano20k --dry-run": dry_run_tangnano,
+    ".venv/bin/robobench program self_balancing --target crosslink_nx_evn": app_bitstream(
+        programs_no_board(".venv/bin/robobench program self_balancing --target crosslink_nx_evn",
+                          "CrossLink-NX Evaluation Board"),
+        programs_a_file_no_board(".venv/bin/robobench program self_balancing --target crosslink_nx_evn",
+                                 "CrossLink-NX Evaluation Board")),
     ".venv/bin/robobench sim follower_2cam --scenes 20": sim_follower,
     ".venv/bin/robobench sim self_balancing --scenes 6": sim_balance,
     ".venv/bin/fusesoc run --setup --build --target tangnano20k fpga-robotics:apps:follower_1cam": app_bitstream(

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from robobench.build import BuildSpec
-from robobench.cores import REPOSITORY
+from robobench.cores import REPOSITORY, target_parameters
 from robobench.errors import RobobenchError
 from robobench.flows import flow_of
 from robobench.matrix import matrix
@@ -38,24 +38,42 @@ class Board:
     name: str          # as people call it
     loader_board: str  # openFPGALoader's -b name
     has_sram: bool     # whether its cable reaches the FPGA's configuration SRAM (else only the SPI flash)
+    clock_hz: int      # the oscillator a bitstream for the board is clocked from
 
 
 BOARDS = {
-    "ulx3s": Board("ULX3S", "ulx3s", has_sram=True),
+    "ulx3s": Board("ULX3S", "ulx3s", has_sram=True, clock_hz=25_000_000),
     # The Alhambra II's FTDI reaches the iCE40 only through its SPI flash, as iceprog does: openFPGALoader's
     # ice40_generic board writes the flash.
-    "alhambra2": Board("Alhambra II", "ice40_generic", has_sram=False),
-    "tangnano20k": Board("Tang Nano 20K", "tangnano20k", has_sram=True),
+    "alhambra2": Board("Alhambra II", "ice40_generic", has_sram=False, clock_hz=12_000_000),
+    "tangnano20k": Board("Tang Nano 20K", "tangnano20k", has_sram=True, clock_hz=27_000_000),
+    "tangnano9k": Board("Tang Nano 9K", "tangnano9k", has_sram=True, clock_hz=27_000_000),
+    "crosslink_nx_evn": Board("CrossLink-NX Evaluation Board", "crosslinknx_evn", has_sram=True,
+                              clock_hz=12_000_000),
 }
+# The parameter that tells an app the clock it is given: the followers' CLK_IN_HZ (their PLL's input), else the
+# balancer's CLK_HZ (it runs on the board's clock directly).
+CLOCK_PARAMETERS = ("CLK_IN_HZ", "CLK_HZ")
 
 
 def board_of(target: str) -> Board:
-    """The board a target builds for: its name up to the first underscore (ulx3s_paper, tangnano20k_vga)."""
-    board = BOARDS.get(target.split("_")[0])
-    if board is None:
+    """The board a target builds for: the board's name, alone or before an underscore (ulx3s_paper,
+    tangnano20k_vga, crosslink_nx_evn)."""
+    names = [name for name in BOARDS if target == name or target.startswith(f"{name}_")]
+    if not names:
         raise RobobenchError(f"target {target}: robobench programs the boards {', '.join(sorted(BOARDS))}, "
                              "from their open-flow targets")
-    return board
+    return BOARDS[max(names, key=len)]
+
+
+def check_board_clock(app: str, target: str, board: Board, parameters: dict[str, dict]) -> None:
+    """Refuse a target built for another clock than the board's (the camera apps' CrossLink-NX targets are built at
+    25 MHz for the resource comparison, and the EVN has 12 MHz): its bitstream would run, wrongly timed."""
+    given = next((parameters[name].get("default") for name in CLOCK_PARAMETERS if name in parameters), None)
+    if given is not None and int(given) != board.clock_hz:
+        raise RobobenchError(f"{app} --target {target}: built for a {int(given) / 1e6:g} MHz clock, and the "
+                             f"{board.name} gives it {board.clock_hz / 1e6:g} MHz ({board.clock_hz / int(given):.2f} "
+                             "x its timing): not programmed, the target is for the resource comparison")
 
 
 def loader_program() -> str:
@@ -113,6 +131,9 @@ def program(app: str, target: str, flash: bool = False, bitstream: Path | None =
     board = board_of(target)
     if bitstream is not None and not bitstream.is_file():
         raise RobobenchError(f"{bitstream}: no such bitstream")
+    entry = next((e for e in matrix() if e.vlnv.name == app and e.target == target), None)
+    if entry is not None:
+        check_board_clock(app, target, board, target_parameters(entry.vlnv, target))
     loader = loader_program()
     if not board.has_sram and not flash:
         print(f"robobench: the {board.name}'s cable reaches only its SPI flash: writing the flash", file=sys.stderr)

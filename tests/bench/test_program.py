@@ -25,6 +25,8 @@ NO_BOARD = "found on USB: is it plugged in, and do you have access to the device
     ("alhambra2", True, ["-b", "ice40_generic", "-f"]),
     ("tangnano20k", False, ["-b", "tangnano20k", "-m"]),
     ("tangnano20k_vga", True, ["-b", "tangnano20k", "-f"]),
+    ("tangnano9k", False, ["-b", "tangnano9k", "-m"]),
+    ("crosslink_nx_evn", False, ["-b", "crosslinknx_evn", "-m"]),  # the whole name, underscores and all
 ])
 def test_the_command_line_per_board(target: str, flash: bool, expected: list[str]) -> None:
     command = program.loader_command("openFPGALoader", program.board_of(target), Path("app.bit"), flash)
@@ -33,12 +35,27 @@ def test_the_command_line_per_board(target: str, flash: bool, expected: list[str
 
 def test_a_board_it_cannot_program_is_refused_by_name() -> None:
     with pytest.raises(RobobenchError, match="target nexys4ddr: robobench programs the boards alhambra2, "
-                                             "tangnano20k, ulx3s"):
+                                             "crosslink_nx_evn, tangnano20k, tangnano9k, ulx3s"):
         program.board_of("nexys4ddr")
 
 
+def test_a_target_built_for_another_clock_than_the_boards_is_refused() -> None:
+    """The camera apps' CrossLink-NX targets take 25 MHz in, for the resource comparison; the EVN's oscillator is
+    12 MHz, so their bitstreams would run at 0.48 x their timing (the VGA out of its standard). The balancer's EVN
+    target is built for the board's 12 MHz and is programmed."""
+    said = robobench("program", "follower_1cam", "--target", "crosslink_nx_evn", "--dry-run")
+    assert said.returncode == 2
+    assert said.stderr.strip() == ("robobench: follower_1cam --target crosslink_nx_evn: built for a 25 MHz clock, "
+                                   "and the CrossLink-NX Evaluation Board gives it 12 MHz (0.48 x its timing): not "
+                                   "programmed, the target is for the resource comparison")
+    said = robobench("program", "self_balancing", "--target", "crosslink_nx_evn", "--dry-run")
+    assert said.returncode == 0, said.stderr
+    assert said.stdout.split()[1:4] == ["-b", "crosslinknx_evn", "-m"]
+
+
 @pytest.mark.parametrize(("board", "target"), [("ulx3s", "ulx3s"), ("ice40_generic", "alhambra2"),
-                                               ("tangnano20k", "tangnano20k")])
+                                               ("tangnano20k", "tangnano20k"), ("tangnano9k", "tangnano9k"),
+                                               ("crosslinknx_evn", "crosslink_nx_evn")])
 def test_no_board_on_usb_is_one_line_naming_the_board(board: str, target: str) -> None:
     said = (FIXTURES / f"no_board_{board}.txt").read_text()
     name = program.board_of(target).name
