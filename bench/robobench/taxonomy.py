@@ -289,11 +289,13 @@ ICECUBE2: dict[str, ClassUnit] = {
     "Number of WarmBoot": ("other", "WARMBOOT"),
 }
 
-# iCEcube2's flow report (<top>_sbt.rpt): its Logic Resource Utilization rows, by the names it prints.
+# iCEcube2's flow report (<top>_sbt.rpt): its Logic Resource Utilization rows, by the names it prints; the
+# packer's one count.
 ICECUBE2_REPORT: dict[str, ClassUnit] = {
     **{name: ICECUBE2_SUMMARY[name] for name in ("SPIs", "I2Cs", "HFOSCs", "LFOSCs", "DSPs", "SPRAMs", "PLLs")},
-    "Total Logic Cells": ("logic", "LC"), "Combinational Logic Cells": ("logic", "LC"),
-    "Sequential Logic Cells": ("logic", "LC"), "Logic Tiles": ("logic", "PLB"), "LUTs": ("logic", "LUT4"),
+    "Total Logic Cells": ("logic", "LC"), "used logic cells": ("logic", "LC"),
+    "Combinational Logic Cells": ("logic", "LC"), "Sequential Logic Cells": ("logic", "LC"),
+    "Logic Tiles": ("logic", "PLB"), "LUTs": ("logic", "LUT4"),
     "Logic Registers": ("ff", "FF"), "IO Registers": ("ff", "PIO register"), "Block RAMs": ("bram", "RAM4K"),
     "Warm Boots": ("other", "WARMBOOT"), "RGBA_DRVs": ("other", "RGBA_DRV"), "LEDDA_IPs": ("other", "LEDDA_IP"),
     "FILTER_50NSs": ("other", "FILTER_50NS"), "Pins": ("io", "PIO"), "Input Pins": ("io", "PIO"),

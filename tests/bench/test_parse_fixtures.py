@@ -25,6 +25,7 @@ ICECUBE2_PLACER = "icecube2/icecube2-2020.12_ice40lp8k_fpga_led_display_sbtplace
 ICECUBE2_SYNPLIFY = "icecube2/synplify-l2016.09l_ice40lp8k_fpga_led_display_template.srr"
 ICECUBE2_REPORT = "icecube2/icecube2-2020.12_ice40lp8k_usb_cdc_loopback_sbt.rpt"
 ICECUBE2_TIMER = "icecube2/icecube2-2020.12_ice40lp8k_usb_cdc_loopback_timing.rpt"
+ICECUBE2_ROUTER = "icecube2/icecube2-2020.12_ice40lp8k_fpga_led_display_sbrouter.log"
 RADIANT_TWR = "radiant/radiant2024.2_ice40up5k_lab3_sj_impl_1.twr"
 D = "diamond/"
 HEADLINES: dict[str, dict] = {
@@ -313,6 +314,10 @@ HEADLINES: dict[str, dict] = {
         device="iCE40LP8K", family="iCE40", version="2020.12.27943",
         fmax={"clk_app": (209.05, 191.94, True), "clk_usb": (89.49, 48.01, True)},
         absent=("clk", "u_pll/PLLOUTCORE")),
+    # The packer's one figure, the logic cells the placer's summary prints too (LogicCells 1030/7680).
+    "icecube2/icecube2-2020.12_ice40lp8k_fpga_led_display_packer.log": dict(
+        device="iCE40LP8K-CM81", family="iCE40", version="2020.12.27943",
+        counts={"used logic cells": (1030, 7680)}, classes={"used logic cells": ("logic", "LC")}),
     "icetime/icetime_hx4k_alhambra2_apio_hardware.rpt": dict(
         device=None, family="iCE40", fmax={"critical path": (85.67, None, None)}),
     "icetime/icetime_up5k_picosoc_hardware.rpt": dict(
@@ -354,7 +359,7 @@ def test_every_fixture_is_covered(fixture_text) -> None:
     sources, _ = fixture_text("SOURCES.tsv")
     listed = {"/".join(line.split("\t")[:2]) for line in sources.splitlines()[1:] if line.strip()}
     assert listed - set(HEADLINES) == {"radiant/radiant2024.1_ice40up5k_lab7_impl_1.twr", GOWIN_OUT_OF_BSRAM,
-                                       ICE40_ROUTED, GATEMATE_ROUTED}
+                                       ICE40_ROUTED, GATEMATE_ROUTED, ICECUBE2_ROUTER}
 
 
 GOWIN_OUT_OF_BSRAM = "nextpnr/nextpnr-himbaechel-gowin-0.11.1_gw2ar18_follower_1cam_vga_nextpnr.log"
@@ -607,6 +612,15 @@ def test_an_icecube2_report_cut_inside_its_table_is_refused(fixture_text, relati
     end = next(n for n, line in enumerate(lines) if line.startswith(cut_after)) + 1
     with pytest.raises(ParseError, match=rf"{relative.split('/')[1]}:{end + 1}: expected "):
         parse_text("".join(lines[:end]), path)
+
+
+def test_an_icecube2_router_log_is_refused_with_where_its_figures_are(fixture_text) -> None:
+    """The router prints iterations, nets and its run time: no resource or timing figure to read."""
+    with pytest.raises(ParseError, match=r"sbrouter\.log:4: expected a report with resource or timing figures "
+                                         r"\(iCEcube2's router log prints none: the routed design's are in "
+                                         r"sbt/outputs/<top>_sbt\.rpt and timer/<top>_timing\.rpt\), found the "
+                                         r"router's log"):
+        parse_text(*fixture_text(ICECUBE2_ROUTER))
 
 
 def test_ise_breakdowns_name_the_total_they_break_down(fixture_text) -> None:

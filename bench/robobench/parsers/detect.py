@@ -71,6 +71,8 @@ READERS = [
     Reader("iCEcube2 placer log", lambda n, h: icecube2.TITLE in h, icecube2.parse_placer_log),
     Reader("iCEcube2 flow report", lambda n, h: icecube2.REPORT_TITLE in h[:300], icecube2.parse_flow_report),
     Reader("iCEcube2 timing report", lambda n, h: icecube2.TIMER_TITLE in h[:300], icecube2.parse_timing_report),
+    Reader("iCEcube2 packer log", lambda n, h: icecube2.PACKER_TITLE in h, icecube2.parse_packer_log),
+    Reader("iCEcube2 router log", lambda n, h: icecube2.ROUTER_TITLE in h, icecube2.refuse_router_log),
     Reader("Synplify log", lambda n, h: bool(icecube2.SYNPLIFY_TITLE.match(h)), icecube2.parse_synplify_srr),
     Reader("icetime report", lambda n, h: icetime.TITLE in h[:300], icetime.parse_report),
 ]

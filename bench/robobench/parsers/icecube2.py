@@ -26,6 +26,10 @@ The timer's report (``sbt/outputs/timer/<top>_timing.rpt``, "iCEcube Static Time
 clock from its ``Clock Frequency Summary`` (``Clock: clk_usb | Frequency: 89.49 MHz | Target: 48.01 MHz |``), the
 target as the constraint. A clock the timer found no path on prints ``N/A``: it has no Fmax.
 
+The packer's log (``sbt/outputs/packer``, or the flow's console): its last ``used logic cells: 1030``, the part its
+command line's ``--devicename`` and ``--package``. The router's log prints no resource or timing figure (iterations,
+nets, run time): it is refused with where the routed figures are.
+
 The Synplify log (``<implementation>/<project>.srr``): the mapper's last ``Resource Usage Report``, its cells by type
 (``SB_LUT4         674 uses``; the constant drivers GND and VCC are no hardware) and its totals, which the cells of
 their class and unit name as parent: ``Block Rams : 24 of 32`` the SB_RAM cells, ``Register bits not including
@@ -276,3 +280,38 @@ def parse_timing_report(text: str, path: str) -> list[Record]:
         fmax, target = float(clock.group("fmax")), float(clock.group("target"))
         records.append(maker.fmax(clock.group("name"), clock.group("name"), fmax, target, fmax >= target))
     return records
+
+
+PACKER_TITLE = "Lattice Semiconductor Corporation  Packer"
+USED_CELLS = re.compile(r"^used logic cells:\s+(?P<used>\d+)\s*$")
+DEVICE_NAME = re.compile(r"--devicename\s+(?P<device>\S+)")
+PACKED = "Packer succeeded"
+ROUTER_TITLE = "Lattice Semiconductor Corporation  Router"
+
+
+def parse_packer_log(text: str, path: str) -> list[Record]:
+    require_complete(text, path)
+    lines = report_lines(text)
+    title = next((i for i, line in enumerate(lines[:40]) if line.strip() == PACKER_TITLE), None)
+    if title is None:
+        raise ParseError(path, 1, repr(PACKER_TITLE), repr(lines[0][:40]))
+    used = _last(lines, USED_CELLS.match)
+    if used is None:
+        raise ParseError(path, len(lines), "the packer's 'used logic cells: N'", "end of file")
+    commands = [line for line in lines[:used] if "--devicename" in line]
+    market = DEVICE_NAME.search(commands[-1]) if commands else None
+    package = PACKAGE.search(commands[-1]) if commands else None
+    device = market.group("device") + (f"-{package.group('package')}" if package else "") if market else None
+    release = next((m.group("version") for m in map(RELEASE.match, lines[title:used]) if m), None)
+    maker = RecordMaker(path, "icecube2", release, device, ICECUBE2_REPORT, family="iCE40")
+    if PACKED not in (line.strip() for line in lines[used:]):
+        note(path, len(lines), f"no {PACKED!r} after its last count: read to that count")
+    return [maker.count("used logic cells", float(USED_CELLS.match(lines[used]).group("used")))]
+
+
+def refuse_router_log(text: str, path: str) -> list[Record]:
+    lines = report_lines(text)
+    title = next((i for i, line in enumerate(lines) if line.strip() == ROUTER_TITLE), 0)
+    raise ParseError(path, title + 1, "a report with resource or timing figures (iCEcube2's router log prints "
+                     "none: the routed design's are in sbt/outputs/<top>_sbt.rpt and timer/<top>_timing.rpt)",
+                     "the router's log")
