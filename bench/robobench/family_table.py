@@ -12,7 +12,7 @@ build that did not fit say so in a footnote; so does every other build of the fa
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 import pandas as pd
@@ -43,12 +43,6 @@ NUMBER = 5
 TITLE = "Each app on each device family, open tools, the family's own units (beyond the paper)"
 
 
-# Measured at 6c1b7f3 (yosys 0.70, the YoWASP nextpnr 0.11): the headless tracker routes (27.9 MHz) and then the wasm
-# build traps at an address past 4 GiB. The followers build headless (the VGA follower fails to route, "CPE.D1_11_int").
-GATEMATE_TRACKER = ("no target: nextpnr-himbaechel-gatemate 0.11 (YoWASP) routes it, then traps (out of bounds "
-                    "memory access, README)")
-
-
 @dataclass(frozen=True)
 class Family:
     """A family's line of builds: the board it is built for, what reads its counts, and its units."""
@@ -61,7 +55,6 @@ class Family:
     block: str                  # its block RAM unit
     block_bits: int             # the bits one block holds
     why_not: str = ""           # why nothing is built here yet, for a family without a flow
-    apps_not_built: dict[str, str] = field(default_factory=dict)  # app -> why it has no target on this board
 
 
 FAMILIES = (
@@ -74,8 +67,7 @@ FAMILIES = (
     Family("Lattice Nexus", "CrossLink-NX EVN, LIFCL-40, yosys + nextpnr-nexus + prjoxide (VGA screen; the camera apps "
            "at 25 MHz)", "crosslink_nx_evn", "nextpnr-nexus", "LUT4", "EBR", 18432),
     Family("GateMate", "CCGM1A1, yosys + nextpnr-himbaechel-gatemate + gmpack (pins left to the placer)",
-           "gatemate", "nextpnr-himbaechel-gatemate", "CPE_LT", "RAM_HALF", 20480,
-           apps_not_built={"tracker_3cam": GATEMATE_TRACKER}),
+           "gatemate", "nextpnr-himbaechel-gatemate", "CPE_LT", "RAM_HALF", 20480),
     Family("Xilinx 7-series, estimate", "Nexys4 DDR, XC7A100T, yosys synth_xilinx (synthesis only, not placed)",
            "nexys4ddr_yosys", "yosys", "LUT6", "RAMB36 tile", 36864),
     Family("Cyclone 10 LP, estimate", "10CL080, yosys synth_intel, M9K blocks by yosys' rules (synthesis only, "
@@ -154,8 +146,7 @@ def long_table(results: pd.DataFrame, builds: pd.DataFrame | None = None) -> pd.
                 else results.iloc[0:0]
             missing = None
             if built.empty:
-                missing = (family.why_not or family.apps_not_built.get(app) or reason_of.get((app, family.target))
-                           or "no target for this board")
+                missing = family.why_not or reason_of.get((app, family.target)) or "no target for this board"
             device = str(built["device"].dropna().iloc[0]) if len(built) and built["device"].notna().any() else None
             blocks = None if built.empty else _block_ram(family)(built)
             values = {"logic": None if built.empty else _logic(family)(built),

@@ -60,12 +60,11 @@ def test_each_family_counts_in_its_own_unit(table: pd.DataFrame, results: pd.Dat
     placed_ebr = result(results, "crosslink_nx_evn", "nextpnr-nexus", "OXIDE_EBR")["used"]
     assert (ebr["unit"], ebr["used"]) == ("EBR", placed_ebr) and placed_ebr > 0
     assert ebr["percent"] == pytest.approx(100 * ebr["used"] / 84, abs=0.01), "the LIFCL-40's 84 EBR"
-    for app in ("self_balancing", "follower_1cam", "follower_2cam"):
+    for app in ("self_balancing", "follower_1cam", "follower_2cam", "tracker_3cam"):
         lt = results[(results["design"] == app) & (results["target"] == "gatemate")
                      & (results["native_name"] == "CPE_LT")]
         gatemate = cell(table, "GateMate", app, "logic")
         assert (gatemate["unit"], gatemate["used"]) == ("CPE_LT", lt["used"].item()) and lt["used"].item() > 0
-    assert cell(table, "GateMate", "tracker_3cam", "logic")["missing"].startswith("no target: nextpnr-himbaechel")
     assert cell(table, "iCE40", "follower_1cam", "frame")["text"] == "320x240"
 
 
