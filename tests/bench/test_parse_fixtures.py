@@ -21,6 +21,7 @@ from robobench.toolchain.launcher import NEXTPNR_REPORT, NEXTPNR_ROUTED
 ISE_MRP = "ise/ise14.7_xc6slx9_adc_spartan6_top_map.mrp"
 ISE_TWR = "ise/ise14.7_xc3s1200e_ov7670_vga_timing_synch.twr"
 GOWIN_PNR = "gowin/gowin1.9.8.07_gw1nr9_tangnano9k_riscv_monitor.rpt.txt"
+GOWIN_TIMING = "gowin/gowin1.9.8.07_gw1nr9_tangnano9k_riscv_monitor_tr_content.html"
 ICECUBE2_PLACER = "icecube2/icecube2-2020.12_ice40lp8k_fpga_led_display_sbtplacer.log"
 ICECUBE2_SYNPLIFY = "icecube2/synplify-l2016.09l_ice40lp8k_fpga_led_display_template.srr"
 ICECUBE2_REPORT = "icecube2/icecube2-2020.12_ice40lp8k_usb_cdc_loopback_sbt.rpt"
@@ -253,7 +254,7 @@ HEADLINES: dict[str, dict] = {
             "Logic": (320, 8640), "LUT": (297, 8640), "ALU": (23, 6480), "Register": (74, 6693),
             "Logic Register as FF": (73, 6480), "CLS": (179, 4320), "I/O Port": (16, None), "BSRAM": (0, 26),
             "PLL": (0, 2)}),
-    "gowin/gowin1.9.8.07_gw1nr9_tangnano9k_riscv_monitor_tr_content.html": dict(
+    GOWIN_TIMING: dict(
         device="GW1NR-LV9QN88PC6/I5", family="Gowin", version="1.9.8.07", date="2023-11-20T22:45:04",
         fmax={"clk_27mhz": (83.6, 50.0, True)}),
     # nextpnr-ecp5 before its SLICE BEL was split: TRELLIS_SLICE is a slice of two LUT4s (Diamond's unit); the
@@ -542,6 +543,19 @@ def test_ice40_ultraplus_blocks_have_their_classes(fixture_text) -> None:
     records = {r.native_name: r for r in parse_text(text, path)}
     assert (records["SRAM"].resource, records["SRAM"].unit, records["SRAM"].available) == ("bram", "SPRAM", 4)
     assert (records["DSP"].resource, records["HFOSC"].unit) == ("dsp", "HFOSC")
+
+
+def test_a_gowin_fmax_row_short_of_its_cells_is_named_by_its_line(fixture_text) -> None:
+    """A row of the Max Frequency Summary that lost its constraint and Fmax cells: the error names the row's line
+    (found by the property test at 300 examples as an IndexError)."""
+    text, path = fixture_text(GOWIN_TIMING)
+    lines = text.splitlines(keepends=True)
+    table = next(n for n, line in enumerate(lines) if '<a name="Max_Frequency_Report">' in line)
+    row = next(n for n in range(table, len(lines)) if lines[n].strip() == "<td>clk_27mhz</td>") - 2  # its <tr>
+    cut = "".join(lines[:row + 3] + lines[row + 7:])  # number and clock kept, the four cells after them gone
+    with pytest.raises(ParseError, match=rf"tr_content\.html:{row + 1}: expected a row of four cells: number, clock, "
+                                         r"constraint, actual Fmax, found 2 cells"):
+        parse_text(cut, path)
 
 
 def test_gowin_logic_is_counted_once_in_its_parts(fixture_text) -> None:

@@ -81,9 +81,10 @@ CELL = re.compile(r"<t[dh][^>]*>(.*?)(?=<t[dh][ >]|</tr>)", re.S)  # GOWIN leave
 FMAX_CELL = re.compile(r"^(?P<mhz>\d+(?:\.\d+)?)\(MHz\)$")
 
 
-def _html_table(text: str, anchor: str, path: str) -> list[list[str]]:
-    """The rows (header first) of the table after ``<a name="anchor">``; none when the report has no such
-    table; the report's line of the anchor in the error when the table is not closed."""
+def _html_table(text: str, anchor: str, path: str) -> list[tuple[int, list[str]]]:
+    """The rows (header first) of the table after ``<a name="anchor">``, each with the report's line it starts on;
+    none when the report has no such table; the report's line of the anchor in the error when the table is not
+    closed."""
     at = text.find(f'<a name="{anchor}">')
     if at < 0:
         return []
@@ -91,8 +92,9 @@ def _html_table(text: str, anchor: str, path: str) -> list[list[str]]:
     if end < 0:
         raise ParseError(path, text.count("\n", 0, at) + 1, f"the {anchor} table closed by '</table>'",
                          "end of file")
-    rows = re.findall(r"<tr>(.*?)</tr>", text[at:end], re.S)
-    return [[re.sub(r"</t[dh]>", "", cell).strip() for cell in CELL.findall(row + "</tr>")] for row in rows]
+    return [(text.count("\n", 0, at + row.start()) + 1,
+             [re.sub(r"</t[dh]>", "", cell).strip() for cell in CELL.findall(row.group(1) + "</tr>")])
+            for row in re.finditer(r"<tr>(.*?)</tr>", text[at:end], re.S)]
 
 
 def parse_timing_report(text: str, path: str) -> list[Record]:
@@ -100,7 +102,7 @@ def parse_timing_report(text: str, path: str) -> list[Record]:
     Summary gives each clock's constraint and actual Fmax (only clocks with timing paths have a row); a clock is
     met when its setup TNS in the Total Negative Slack Summary is zero."""
     require_complete(text, path)
-    messages = {row[0]: row[1] for row in _html_table(text, "Message", path) if len(row) >= 2}
+    messages = {row[0]: row[1] for _, row in _html_table(text, "Message", path) if len(row) >= 2}
     version = re.match(r"^V(\S+)", messages.get("Version", ""))
     created = messages.get("Created Time")
     maker = RecordMaker(path, "gowin", version.group(1) if version else None, messages.get("Part Number"),
@@ -108,16 +110,20 @@ def parse_timing_report(text: str, path: str) -> list[Record]:
     fmax = _html_table(text, "Max_Frequency_Report", path)
     if not fmax:
         raise ParseError(path, len(report_lines(text)), "a 'Max Frequency Summary' table", "none")
-    header, *rows = fmax
+    (header_line, header), *rows = fmax
     if header[:4] != ["NO.", "Clock Name", "Constraint", "Actual Fmax"]:
-        raise ParseError(path, 1, "'NO. | Clock Name | Constraint | Actual Fmax' columns", repr(header[:4]))
-    setup_tns = {row[0]: row[2] for row in _html_table(text, "Total_Negative_Slack_Report", path)[1:]
+        raise ParseError(path, header_line, "'NO. | Clock Name | Constraint | Actual Fmax' columns",
+                         repr(header[:4]))
+    setup_tns = {row[0]: row[2] for _, row in _html_table(text, "Total_Negative_Slack_Report", path)[1:]
                  if len(row) >= 3 and row[1] == "Setup"}
     records = []
-    for row in rows:
+    for line, row in rows:
+        if len(row) < 4:
+            raise ParseError(path, line, "a row of four cells: number, clock, constraint, actual Fmax",
+                             f"{len(row)} cells")
         clock, constraint, actual = row[1], FMAX_CELL.match(row[2]), FMAX_CELL.match(row[3])
         if actual is None:
-            raise ParseError(path, 1, f"an 'N(MHz)' Fmax for clock {clock!r}", repr(row[3][:40]))
+            raise ParseError(path, line, f"an 'N(MHz)' Fmax for clock {clock!r}", repr(row[3][:40]))
         tns = setup_tns.get(clock)
         met = float(tns) == 0 if tns and re.match(r"^-?\d+(?:\.\d+)?$", tns) else None
         records.append(maker.fmax(clock, clock, float(actual.group("mhz")),
