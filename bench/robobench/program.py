@@ -23,7 +23,7 @@ from robobench.build import BuildSpec
 from robobench.cores import REPOSITORY, target_parameters
 from robobench.errors import RobobenchError
 from robobench.flows import flow_of
-from robobench.matrix import matrix
+from robobench.matrix import MatrixEntry, matrix
 from robobench.toolchain import tool_environment
 from robobench.toolchain.environment import openfpgaloader_bin
 
@@ -107,9 +107,9 @@ def explain_failure(board: Board, status: int, output: str) -> str:
     return f"openFPGALoader failed (exit {status}) programming the {board.name}: {last.strip()}"
 
 
-def build_bitstream(app: str, target: str) -> Path:
-    """Build the app's target with fusesoc (edalize reuses an up-to-date build) and return its bitstream."""
-    entry = next((e for e in matrix() if e.vlnv.name == app and e.target == target), None)
+def build_bitstream(app: str, target: str, entry: MatrixEntry | None) -> Path:
+    """Build the app's target (its matrix entry) with fusesoc (edalize reuses an up-to-date build) and return its
+    bitstream."""
     flow = flow_of(entry.flow) if entry else None
     if entry is None or flow is None or flow.bitstream is None or not flow.is_open:
         raise RobobenchError(f"{app} --target {target}: not an open-flow board target of the apps' .core files "
@@ -140,7 +140,7 @@ def program(app: str, target: str, flash: bool = False, bitstream: Path | None =
     if dry_run:
         print(" ".join(loader_command(loader, board, bitstream or Path(f"<{app} {target} bitstream>"), flash)))
         return 0
-    command = loader_command(loader, board, bitstream or build_bitstream(app, target), flash)
+    command = loader_command(loader, board, bitstream or build_bitstream(app, target, entry), flash)
     print(" ".join(command), file=sys.stderr)
     completed = subprocess.run(command, capture_output=True, text=True)
     sys.stderr.write(completed.stdout + completed.stderr)

@@ -628,6 +628,26 @@ def test_an_icecube2_report_cut_inside_its_table_is_refused(fixture_text, relati
         parse_text("".join(lines[:end]), path)
 
 
+# The Clock Frequency Summary of another real iCEcube2 timer report, as pbozeman/vanilla-ice40's README quotes it
+# (its report is committed gzipped): a port clock named top|port, and a PLL's two outputs, one without a path.
+VANILLA_ICE40_CLOCKS = """\
+Clock: CLK                                    | Frequency: 114.16 MHz  | Target: 100.00 MHz  |
+Clock: adc_xy_vga_3to2_top|L_ADC_CLK_TO_FPGA  | Frequency: 210.61 MHz  | Target: 1.00 MHz    |
+Clock: vga_pll_inst.pll_inst/PLLOUTCORE       | N/A                    | Target: 25.00 MHz   |
+Clock: vga_pll_inst.pll_inst/PLLOUTGLOBAL     | Frequency: 187.86 MHz  | Target: 25.00 MHz   |
+"""
+
+
+def test_icecube2_clock_names_may_hold_the_bar_of_a_port_clock(fixture_text) -> None:
+    text, path = fixture_text(ICECUBE2_TIMER)
+    lines = text.splitlines(keepends=True)
+    first = next(n for n, line in enumerate(lines) if line.startswith("Clock: "))
+    swapped = "".join(lines[:first] + VANILLA_ICE40_CLOCKS.splitlines(keepends=True) + lines[first + 4:])
+    fmax = {r.clock: (r.fmax_mhz, r.constraint_mhz, r.met) for r in parse_text(swapped, path)}
+    assert fmax == {"CLK": (114.16, 100.0, True), "adc_xy_vga_3to2_top|L_ADC_CLK_TO_FPGA": (210.61, 1.0, True),
+                    "vga_pll_inst.pll_inst/PLLOUTGLOBAL": (187.86, 25.0, True)}
+
+
 def test_an_icecube2_router_log_is_refused_with_where_its_figures_are(fixture_text) -> None:
     """The router prints iterations, nets and its run time: no resource or timing figure to read."""
     with pytest.raises(ParseError, match=r"sbrouter\.log:4: expected a report with resource or timing figures "

@@ -179,7 +179,7 @@ REPORT_TITLE = "* iCEcube Report"
 HEADER_VERSION = re.compile(r"^[*#] Version:\s+(?P<version>\S+)\s*$")
 DEVICE_INFO = re.compile(r"^\s+(?P<key>Device|Package):\s+(?P<value>\S+)\s*$")
 UTILIZATION = "Logic Resource Utilization:"
-OUT_OF = re.compile(r"^(?P<indent>\s+)(?P<name>[A-Za-z][^:]*?):\s*(?:(?P<used>\d+)\s+out of\s+(?P<available>\d+)\b.*"
+OUT_OF = re.compile(r"^\s+(?P<name>[A-Za-z][^:]*?):\s*(?:(?P<used>\d+)\s+out of\s+(?P<available>\d+)\b.*"
                     r"|(?P<total>\d+)/(?P<total_available>\d+))?\s*$")
 LUTS = re.compile(r"^\s+LUTs:\s+(?P<used>\d+)\s*$")
 PIN_TOTAL = "Pins"
@@ -204,7 +204,7 @@ def parse_flow_report(text: str, path: str) -> list[Record]:
     if start is None:
         raise ParseError(path, len(lines), repr(UTILIZATION), "end of file")
     records: list[Record] = []
-    pins: list[tuple[int, str, float, float]] = []
+    pins: list[tuple[str, float, float]] = []  # (name, used, available) by direction
     totals: set[str] = set()
     index = start + 2  # past the heading's underline
     while index < len(lines) and (row := OUT_OF.match(lines[index])):
@@ -213,12 +213,12 @@ def parse_flow_report(text: str, path: str) -> list[Record]:
             totals.add(name)
             records.append(maker.count(name, float(row.group("total")), float(row.group("total_available"))))
         elif row.group("used"):
-            counted = (index + 1, name, float(row.group("used")), float(row.group("available")))
+            used, available = float(row.group("used")), float(row.group("available"))
             if name.endswith(" Pins"):
-                pins.append(counted)
+                pins.append((name, used, available))
             else:  # the combinational and sequential cells are the total's parts
                 parent = LOGIC_CELLS if name.endswith(" Logic Cells") and LOGIC_CELLS in totals else None
-                records.append(maker.count(name, counted[2], counted[3], parent=parent))
+                records.append(maker.count(name, used, available, parent=parent))
         index += 1
     # The section ends at a blank line before the next heading: a file cut inside it is not read as complete.
     if index + 1 >= len(lines) or lines[index].strip() or not lines[index + 1].strip():
@@ -227,10 +227,10 @@ def parse_flow_report(text: str, path: str) -> list[Record]:
     if not records:
         raise ParseError(path, start + 3, f"'name: N out of M' rows under {UTILIZATION!r}", _found(lines, start + 2))
     if pins:
-        packages = {available for _, _, _, available in pins}
-        records.append(maker.count(PIN_TOTAL, sum(used for _, _, used, _ in pins),
+        packages = {available for _, _, available in pins}
+        records.append(maker.count(PIN_TOTAL, sum(used for _, used, _ in pins),
                                    packages.pop() if len(packages) == 1 else None))
-        records += [maker.count(name, used, available, parent=PIN_TOTAL) for _, name, used, available in pins]
+        records += [maker.count(name, used, available, parent=PIN_TOTAL) for name, used, available in pins]
     luts = next((m for m in map(LUTS.match, lines[:start]) if m), None)
     if luts:
         records.append(maker.count("LUTs", float(luts.group("used"))))
@@ -243,7 +243,7 @@ FREQUENCY_SUMMARY = "1::Clock Frequency Summary"
 FREQUENCY_SUMMARY_END = "End of Clock Frequency Summary"
 NUMBER_OF_CLOCKS = re.compile(r"^Number of clocks:\s+(?P<count>\d+)\s*$")
 CLOCK = re.compile(r"^Clock:\s+(?P<name>\S.*?)\s+\|\s+(?:Frequency:\s+(?P<fmax>\d+(?:\.\d+)?) MHz|N/A)\s+\|"
-                   r"\s+Target:\s+(?P<target>\d+(?:\.\d+)?) MHz\s+\|\s*$")
+                   r"\s+Target:\s+(?P<target>\d+(?:\.\d+)?) MHz(?:\s+\|)?\s*$")
 
 
 def parse_timing_report(text: str, path: str) -> list[Record]:
