@@ -319,6 +319,11 @@ HEADLINES: dict[str, dict] = {
     "icecube2/icecube2-2020.12_ice40lp8k_fpga_led_display_packer.log": dict(
         device="iCE40LP8K-CM81", family="iCE40", version="2020.12.27943",
         counts={"used logic cells": (1030, 7680)}, classes={"used logic cells": ("logic", "LC")}),
+    # An UltraPlus' timer report prints its part as "5K" only: no part, and not "iCE405K".
+    "icecube2/icecube2-2020.12_ice40up5k_usb_cdc_soc_timing.rpt": dict(
+        device=None, family="iCE40", version="2020.12.27943",
+        fmax={"clk_3mhz": (57.11, 3.0, True), "clk_app": (53.93, 12.0, True), "clk_usb": (51.36, 48.01, True)},
+        absent=("clki",)),
     "icetime/icetime_hx4k_alhambra2_apio_hardware.rpt": dict(
         device=None, family="iCE40", fmax={"critical path": (85.67, None, None)}),
     "icetime/icetime_up5k_picosoc_hardware.rpt": dict(

@@ -24,7 +24,9 @@ utilisation. The part is ``Device`` and ``Package``; the version the header's.
 
 The timer's report (``sbt/outputs/timer/<top>_timing.rpt``, "iCEcube Static Timer"): the routed design's Fmax per
 clock from its ``Clock Frequency Summary`` (``Clock: clk_usb | Frequency: 89.49 MHz | Target: 48.01 MHz |``), the
-target as the constraint. A clock the timer found no path on prints ``N/A``: it has no Fmax.
+target as the constraint. A clock the timer found no path on prints ``N/A``: it has no Fmax. The part is the header's
+``Device, Power Grade: LP8K`` (iCE40LP8K); an UltraPlus is printed by its size alone (``5K``), so its report names
+no part (``--device`` gives it).
 
 The packer's log (``sbt/outputs/packer``, or the flow's console): its last ``used logic cells: 1030``, the part its
 command line's ``--devicename`` and ``--package``. The router's log prints no resource or timing figure (iterations,
@@ -238,7 +240,8 @@ def parse_flow_report(text: str, path: str) -> list[Record]:
 
 
 TIMER_TITLE = "# iCEcube Static Timer"
-POWER_GRADE = re.compile(r"^Device, Power Grade:\s+(?P<die>\w+),")
+# "LP8K, -T" names the part (iCE40LP8K); an UltraPlus is printed by its size alone ("5K, -T"), which names none.
+POWER_GRADE = re.compile(r"^Device, Power Grade:\s+(?P<die>(?:LP|HX|LM|UL|UP)\d+K?),")
 FREQUENCY_SUMMARY = "1::Clock Frequency Summary"
 FREQUENCY_SUMMARY_END = "End of Clock Frequency Summary"
 NUMBER_OF_CLOCKS = re.compile(r"^Number of clocks:\s+(?P<count>\d+)\s*$")
