@@ -73,6 +73,17 @@ def _found(lines: list[str], index: int) -> str:
     return repr(lines[index][:40]) if index < len(lines) else "end of file"
 
 
+def _part(device: str, package: str | None) -> str:
+    """The part as the reports name it: iCE40LP8K-CM81."""
+    return f"{device}-{package}" if package else device
+
+
+def _given_part(command_line: str, name_option: re.Pattern) -> str | None:
+    """The part an iCEcube2 tool was given on its command line: the option naming the device, and ``--package``."""
+    device, package = name_option.search(command_line), PACKAGE.search(command_line)
+    return _part(device.group("device"), package.group("package") if package else None) if device else None
+
+
 def _last(lines: list[str], is_it) -> int | None:
     """The index of the last line ``is_it`` accepts: a report printed more than once is read at its final print."""
     return next((i for i in range(len(lines) - 1, -1, -1) if is_it(lines[i])), None)
@@ -98,11 +109,7 @@ def parse_placer_log(text: str, path: str) -> list[Record]:
     if TITLE not in head:
         raise ParseError(path, 1, repr(TITLE), repr(lines[0][:40]))
     release = next((m.group("version") for m in map(RELEASE.match, lines[:40]) if m), None)
-    market, package = MARKET_NAME.search(head), PACKAGE.search(head)
-    device = None
-    if market:
-        device = market.group("device") + (f"-{package.group('package')}" if package else "")
-    maker = RecordMaker(path, "icecube2", release, device, ICECUBE2, family="iCE40")
+    maker = RecordMaker(path, "icecube2", release, _given_part(head, MARKET_NAME), ICECUBE2, family="iCE40")
     start = _last(lines, lambda line: line.strip() == STATISTICS)
     if start is None:
         raise ParseError(path, len(lines), f"the placer's {STATISTICS!r}", "end of file")
@@ -200,8 +207,8 @@ def parse_flow_report(text: str, path: str) -> list[Record]:
     info = {m.group("key"): m.group("value") for m in map(DEVICE_INFO.match, lines) if m}
     if "Device" not in info:
         raise ParseError(path, len(lines), "'Device Info:' with its 'Device:' line", "end of file")
-    device = info["Device"] + (f"-{info['Package']}" if "Package" in info else "")
-    maker = RecordMaker(path, "icecube2", _header_version(lines), device, ICECUBE2_REPORT, family="iCE40")
+    maker = RecordMaker(path, "icecube2", _header_version(lines), _part(info["Device"], info.get("Package")),
+                        ICECUBE2_REPORT, family="iCE40")
     start = next((i for i, line in enumerate(lines) if line.strip() == UTILIZATION), None)
     if start is None:
         raise ParseError(path, len(lines), repr(UTILIZATION), "end of file")
@@ -302,11 +309,9 @@ def parse_packer_log(text: str, path: str) -> list[Record]:
     if used is None:
         raise ParseError(path, len(lines), "the packer's 'used logic cells: N'", "end of file")
     commands = [line for line in lines[:used] if "--devicename" in line]
-    market = DEVICE_NAME.search(commands[-1]) if commands else None
-    package = PACKAGE.search(commands[-1]) if commands else None
-    device = market.group("device") + (f"-{package.group('package')}" if package else "") if market else None
     release = next((m.group("version") for m in map(RELEASE.match, lines[title:used]) if m), None)
-    maker = RecordMaker(path, "icecube2", release, device, ICECUBE2_REPORT, family="iCE40")
+    maker = RecordMaker(path, "icecube2", release, _given_part(commands[-1], DEVICE_NAME) if commands else None,
+                        ICECUBE2_REPORT, family="iCE40")
     if PACKED not in (line.strip() for line in lines[used:]):
         note(path, len(lines), f"no {PACKED!r} after its last count: read to that count")
     return [maker.count("used logic cells", float(USED_CELLS.match(lines[used]).group("used")))]

@@ -135,7 +135,7 @@ def clock_sources(top: dict, nets: list[str], hops: int = 32) -> dict[str, str]:
             if directions.get(port) == "output" and len(bits) == 1:
                 # A cell that passes several clocks side by side (GateMate's GLBOUT: GLB1 from USR_GLB1) follows
                 # the one input named after the output.
-                named = [bits for name_in, bits in inputs.items() if name_in.endswith(f"_{port}") and bits]
+                named = [signal for name_in, signal in inputs.items() if name_in.endswith(f"_{port}") and signal]
                 drivers[bits[0]] = (name, port, named[0] if len(named) == 1 else signals)
     found = {}
     for net in nets:
