@@ -336,6 +336,16 @@ VIVADO: dict[str, ClassUnit] = {
     "PLLE2_ADV": ("pll", "PLL"),
     "F7 Muxes": ("logic", "MUXF7"),
     "F8 Muxes": ("logic", "MUXF8"),
+    # The sites the placer filled (Slice Logic Distribution): a 7-series slice of 4 LUT6s, an UltraScale CLB of 8
+    "Slice": ("logic", "SLICE"),
+    "SLICEL": ("logic", "SLICE"),
+    "SLICEM": ("logic", "SLICE"),
+    "CLB": ("logic", "CLB"),
+    "CLBL": ("logic", "CLB"),
+    "CLBM": ("logic", "CLB"),
+    # the same blocks again, by primitive, under the count they make up
+    **{f"RAMB{size}E{series} only": ("bram", f"RAMB{size}") for size in (18, 36) for series in (1, 2)},
+    **{f"DSP48E{series} only": ("dsp", "DSP48") for series in (1, 2)},
     # UltraScale and UltraScale+: CLB names, the 8-bit carry, UltraRAM (a 288-Kbit block of its own) and clocking
     "F9 Muxes": ("logic", "MUXF9"),
     "CARRY4": ("carry", "CARRY4"),
@@ -492,6 +502,16 @@ FAMILY_OF_DIE = [
     (re.compile(r"^LCMXO3"), "MachXO3"),
     (re.compile(r"^XC7A"), "Artix-7"),
     (re.compile(r"^XC7Z"), "Zynq-7000"),
+    (re.compile(r"^XC7K"), "Kintex-7"),
+    (re.compile(r"^XC7V"), "Virtex-7"),
+    (re.compile(r"^XC7S"), "Spartan-7"),
+    (re.compile(r"^XCZU\d+DR$"), "Zynq UltraScale+ RFSoC"),
+    (re.compile(r"^XCZU"), "Zynq UltraScale+"),
+    (re.compile(r"^XCKU\d+P$"), "Kintex UltraScale+"),
+    (re.compile(r"^XCKU"), "Kintex UltraScale"),
+    (re.compile(r"^XCVU\d+P$"), "Virtex UltraScale+"),
+    (re.compile(r"^XCVU"), "Virtex UltraScale"),
+    (re.compile(r"^XCAU"), "Artix UltraScale+"),
     (re.compile(r"^10CL"), "Cyclone 10 LP"),
     (re.compile(r"^XC6S"), "Spartan-6"),
     (re.compile(r"^XC3S\d+E$"), "Spartan-3E"),
@@ -506,7 +526,10 @@ PART_PATTERNS = [
     re.compile(r"^(?P<die>LCMXO(?:2|3LF|3L|3D)-\d+(?:HC|HE|ZE|C|E)?)(?:-\d(?P<package>[A-Z]+\d+)[CI]?)?$", re.I),
     re.compile(r"^(?P<die>iCE40[A-Z]{2}\d+K)(?:-(?P<package>[A-Z]+\d+))?$", re.I),
     # xc7a100tcsg324-1; Vivado's timing summary drops the "xc" and puts a dash before the package: 7z020-clg484
-    re.compile(r"^(?:XC)?(?P<die>7[AKVZ]\d+T?)-?(?P<package>[A-Z]+\d+)?(?:-\d\w*)?$", re.I),
+    re.compile(r"^(?:XC)?(?P<die>7[AKVZS][XH]?\d+T?)-?(?P<package>[A-Z]+\d+)?(?:-\d\w*)?$", re.I),
+    # UltraScale(+): xczu48dr-ffvg1517-2-e, xczu3egsbva484-1, xcvu9p-flga2104-2L-e, xcku040-ffva1156-2-e
+    re.compile(r"^(?:XC)?(?P<die>(?:ZU\d+(?:CG|EG|EV|DR)|KU\d+P?|VU\d+P?|AU\d+P))-?(?P<package>[A-Z]+\d+)?"
+               r"(?:-\d\w*)?(?:-[EI])?$", re.I),
     re.compile(r"^(?P<die>XC3S\d+E)(?P<package>[A-Z]+\d+)?(?:-\d\w*)?$", re.I),  # xc3s1200efg320-4
     re.compile(r"^(?P<die>XC6SLX\d+T?)(?P<package>[A-Z]+\d+)?(?:-\d\w*)?$", re.I),  # xc6slx9tqg144-3
     re.compile(r"^(?P<die>10CL\d{3})[YZ](?P<package>[EFMU]\d+)[CIA]\d+G?$", re.I),
@@ -525,7 +548,7 @@ def device_key(part: str | None) -> tuple[str | None, str | None]:
             groups = match.groupdict()
             die = groups["die"].upper() + (groups.get("size") or "").upper()
             die = "iCE40" + die[5:] if die.startswith("ICE40") else die
-            die = "XC" + die if die.startswith("7") else die
+            die = "XC" + die if die.startswith(("7", "ZU", "KU", "VU", "AU")) else die
             die = f"{die}-{groups['gowin_size']}" if groups.get("gowin_size") else die
             package = (groups.get("package") or "").upper() or None
             return die, package

@@ -16,6 +16,7 @@ from robobench.errors import ParseError
 from robobench.parsers.builddir import read_build_directory
 from robobench.parsers.common import ReportNote
 from robobench.parsers.detect import parse_paths, parse_text
+from robobench.taxonomy import device_key, family_of
 from robobench.toolchain.launcher import NEXTPNR_REPORT, NEXTPNR_ROUTED
 
 ISE_MRP = "ise/ise14.7_xc6slx9_adc_spartan6_top_map.mrp"
@@ -28,6 +29,7 @@ ICECUBE2_REPORT = "icecube2/icecube2-2020.12_ice40lp8k_usb_cdc_loopback_sbt.rpt"
 ICECUBE2_TIMER = "icecube2/icecube2-2020.12_ice40lp8k_usb_cdc_loopback_timing.rpt"
 ICECUBE2_ROUTER = "icecube2/icecube2-2020.12_ice40lp8k_fpga_led_display_sbrouter.log"
 RADIANT_TWR = "radiant/radiant2024.2_ice40up5k_lab3_sj_impl_1.twr"
+ULTRASCALE = "vivado/vivado2024.1_xczu48dr_rfsoc_utilization_placed.rpt"
 D = "diamond/"
 HEADLINES: dict[str, dict] = {
     D + "diamond3.13_lfe5u85f_sdr_hls_top_impl.mrp": dict(
@@ -104,6 +106,11 @@ HEADLINES: dict[str, dict] = {
             "Slice LUTs": (93, 63400), "Slice Registers": (106, 126800), "Bonded IOB": (34, 210)}),
     # Setup WNS 8.939 and 3.941 ns on 13.474 and 10.105 ns periods: 1000 / 4.535 and 1000 / 6.164 MHz. The MMCM's
     # input sys_clk, its feedback and clk_out2 (one ODDR) have only pulse-width checks, so no Fmax.
+    ULTRASCALE: dict(
+        device="xczu48dr-ffvg1517-2-e", family="Zynq UltraScale+ RFSoC", version="2024.1", date="2024-12-10T11:19:10",
+        counts={"CLB LUTs": (29992, 425280), "CLB Registers": (25689, 850560), "CARRY8": (91, 53160),
+                "Block RAM Tile": (66.5, 1080), "URAM": (0, 80), "DSPs": (376, 4272), "Bonded IOB": (4, 347),
+                "BUFGCE": (5, 216), "MMCM": (1, 8), "CLB": (6856, 53160)}),
     "vivado/vivado2018.2_xc7z020_top_timing_summary_routed.rpt": dict(
         device="7z020-clg484", family="Zynq-7000", version="2018.2", date="2020-03-08T18:41:04", fmax={
             "clk_out1_video_clock": (220.507, 74.219, True), "clk_out3_video_clock": (162.232, 98.958, True)},
@@ -133,6 +140,18 @@ HEADLINES: dict[str, dict] = {
     "quartus/quartus18.1.1_cyclone10lp_10cl025_cyc1000.flow.rpt": dict(
         device="10CL025YU256C8G", version="18.1.1", counts={
             "Total logic elements": (2541, 24624), "Total pins": (41, 151), "Total memory bits": (352, 608256)}),
+    # MAX 10: its user flash and ADC blocks, and its one PLL, all of it in use.
+    "quartus/quartus17.1_max10_10m08_blinky.fit.summary": dict(
+        device="10M08SAU169C8G", family="MAX 10", version="17.1.0", date="2018-01-24T14:45:14", counts={
+            "Total logic elements": (41, 8064), "Total registers": (32, None), "Total pins": (10, 130),
+            "Total memory bits": (0, 387072), "Total PLLs": (1, 1), "UFM blocks": (0, 1), "ADC blocks": (0, 1)},
+        classes={"UFM blocks": ("other", "UFM"), "ADC blocks": ("other", "ADC")}),
+    # TimeQuest (Quartus 17.1): the PLL's output, a generated clock at 20 MHz, has the Fmax; the 12 MHz input
+    # clocks nothing but the PLL, so it has pulse-width slack only and no Fmax.
+    "quartus/quartus17.1_max10_10m08_blinky.sta.rpt": dict(
+        device="10M08SAU169C8G", family="MAX 10", version="17.1.0",
+        fmax={"Slow 1200mV 85C: inst|altpll_component|auto_generated|pll1|clk[0]": (261.71, 20.0, True)},
+        absent=("Slow 1200mV 85C: CLK12M",)),
     "quartus/quartus15.1_cycloneV_5ceba4_de0cv.fit.summary": dict(
         device="5CEBA4F23C7", version="15.1.0", counts={
             "Logic utilization (in ALMs)": (1288, 18480), "Total registers": (1409, None), "Total pins": (59, 224),
@@ -471,6 +490,16 @@ def test_quartus_standard_and_pro_versions_are_read_in_full(fixture_text) -> Non
         assert edited != text and {r.tool_version for r in parse_text(edited, path)} == {printed.split()[0]}
 
 
+def test_a_timing_report_cut_between_its_tables_is_refused(fixture_text) -> None:
+    # Cut before the corner's setup summary, the Fmax would lose its verdict: the Table of Contents lists it.
+    text, path = fixture_text("quartus/quartus17.1_max10_10m08_blinky.sta.rpt")
+    cut = text[: text.rindex("\n+", 0, text.index("; Slow 1200mV 85C Model Setup Summary")) + 1]
+    assert cut.endswith("\n\n\n")
+    with pytest.raises(ParseError, match=r"sta\.rpt:\d+: expected the table 'Slow 1200mV 85C Model Setup Summary' "
+                                         r"its Table of Contents lists"):
+        parse_text(cut, path)
+
+
 def test_a_capacity_the_report_prints_is_kept_and_a_rated_one_that_differs_is_a_note(fixture_text) -> None:
     text, path = fixture_text("radiant/radiant2024.1_ice40up5k_lab7_impl_1.par")
     with pytest.warns(ReportNote, match=r"\.par: PIO bonded: the report prints 36 available, the iCE40UP5K-SG48 is "
@@ -489,58 +518,45 @@ def test_a_part_given_to_a_report_that_names_none_counts_against_the_part_as_sol
            f"rated is used" in parsed.notes
 
 
-# UltraScale+ sections as a real xcvu9p utilization report prints them (quoted in a public README; no whole
-# UltraScale report is among the fixtures), put in place of the 7-series sections of a real 2025.2 report.
-ULTRASCALE_CLB = """\
-1. CLB Logic
-------------
-
-+----------------------------+-------+-------+------------+-----------+-------+
-|          Site Type         |  Used | Fixed | Prohibited | Available | Util% |
-+----------------------------+-------+-------+------------+-----------+-------+
-| CLB LUTs                   | 21584 |     0 |          0 |   1182240 |  1.83 |
-|   LUT as Logic             | 10636 |     0 |          0 |   1182240 |  0.90 |
-|   LUT as Memory            | 10948 |     0 |          0 |    591840 |  1.85 |
-|     LUT as Distributed RAM | 10948 |     0 |            |           |       |
-|     LUT as Shift Register  |     0 |     0 |            |           |       |
-| CLB Registers              |  9647 |     0 |          0 |   2364480 |  0.41 |
-|   Register as Flip Flop    |  9647 |     0 |          0 |   2364480 |  0.41 |
-|   Register as Latch        |     0 |     0 |          0 |   2364480 |  0.00 |
-| CARRY8                     |     0 |     0 |          0 |    147780 |  0.00 |
-| F7 Muxes                   |     0 |     0 |          0 |    591120 |  0.00 |
-| F8 Muxes                   |     0 |     0 |          0 |    295560 |  0.00 |
-| F9 Muxes                   |     0 |     0 |          0 |    147780 |  0.00 |
-+----------------------------+-------+-------+------------+-----------+-------+
-"""
-ULTRASCALE_BLOCKRAM = """\
-3. BLOCKRAM
------------
-
-+----------------+------+-------+------------+-----------+-------+
-|    Site Type   | Used | Fixed | Prohibited | Available | Util% |
-+----------------+------+-------+------------+-----------+-------+
-| Block RAM Tile |    0 |     0 |          0 |      2160 |  0.00 |
-|   RAMB36/FIFO* |    0 |     0 |          0 |      2160 |  0.00 |
-|   RAMB18       |    0 |     0 |          0 |      4320 |  0.00 |
-| URAM           |    0 |     0 |          0 |       960 |  0.00 |
-+----------------+------+-------+------------+-----------+-------+
-"""
-
-
 def test_ultrascale_names_have_their_classes(fixture_text) -> None:
-    text, path = fixture_text("vivado/vivado2025.2_xc7a100t_utilization_placed.rpt")
-    start, end = text.index("1. Slice Logic\n---"), text.index("* Warning! LUT value")
-    text = text[:start] + ULTRASCALE_CLB + text[end:]
-    start, end = text.index("3. Memory\n---"), text.index("* Note: Each Block RAM Tile")
-    text = text[:start] + ULTRASCALE_BLOCKRAM + text[end:]
-    records = {r.native_name: r for r in parse_text(text, path)}
+    """A placed Zynq UltraScale+ RFSoC: CLB names, the 8-bit carry, UltraRAM, the UltraScale clock buffers."""
+    records = {r.native_name: r for r in parse_text(*fixture_text(ULTRASCALE))}
     classes = {name: (r.resource, r.unit, r.used, r.available, r.parent) for name, r in records.items()}
-    assert classes["CLB LUTs"] == ("logic", "LUT6", 21584, 1182240, None)
-    assert classes["LUT as Distributed RAM"] == ("lutram", "LUT6", 10948, None, "LUT as Memory")
-    assert classes["CLB Registers"] == ("ff", "FF", 9647, 2364480, None)
-    assert classes["CARRY8"][:2] == ("carry", "CARRY8") and classes["F9 Muxes"][:2] == ("logic", "MUXF9")
-    assert classes["URAM"] == ("bram", "URAM288", 0, 960, None)  # UltraRAM is not a Block RAM Tile
-    assert classes["RAMB18"][4] == "Block RAM Tile"
+    assert classes["CLB LUTs"] == ("logic", "LUT6", 29992, 425280, None)
+    assert classes["LUT as Shift Register"] == ("lutram", "LUT6", 20647, None, "LUT as Memory")
+    assert classes["CLB Registers"] == ("ff", "FF", 25689, 850560, None)
+    assert classes["CARRY8"] == ("carry", "CARRY8", 91, 53160, None)
+    assert classes["F9 Muxes"][:2] == ("logic", "MUXF9")
+    assert classes["URAM"] == ("bram", "URAM288", 0, 80, None)  # UltraRAM is not a Block RAM Tile
+    assert classes["Block RAM Tile"] == ("bram", "RAMB36 tile", 66.5, 1080, None)
+    # one block, counted once: RAMB36E2 only is the same 66 as its RAMB36/FIFO
+    assert classes["RAMB36E2 only"] == ("bram", "RAMB36", 66, None, "RAMB36/FIFO")
+    assert classes["DSP48E2 only"] == ("dsp", "DSP48", 376, None, "DSPs")
+    assert classes["CLB"] == ("logic", "CLB", 6856, 53160, None)  # the packed unit: CLBs the placer filled
+    assert classes["CLBM"] == ("logic", "CLB", 4759, None, "CLB")
+    assert {name: classes[name][:3] for name in ("BUFGCE", "BUFG_GT", "BUFG_PS", "MMCM", "PLL")} == {
+        "BUFGCE": ("clock_buffer", "BUFG", 5), "BUFG_GT": ("clock_buffer", "BUFG_GT", 1),
+        "BUFG_PS": ("clock_buffer", "BUFG_PS", 1), "MMCM": ("pll", "MMCM", 1), "PLL": ("pll", "PLL", 0)}
+
+
+@pytest.mark.parametrize(("part", "die", "family"), [
+    ("xc7k325tffg900-2", "XC7K325T", "Kintex-7"), ("xc7s50csga324-1", "XC7S50", "Spartan-7"),
+    ("xc7vx485tffg1761-2", "XC7VX485T", "Virtex-7"), ("xc7v2000tflg1925-1", "XC7V2000T", "Virtex-7"),
+    ("xczu3egsbva484-1", "XCZU3EG", "Zynq UltraScale+"), ("xczu3eg-sbva484-1-e", "XCZU3EG", "Zynq UltraScale+"),
+    ("xczu48dr-ffvg1517-2-e", "XCZU48DR", "Zynq UltraScale+ RFSoC"), ("zu9eg-ffvb1156", "XCZU9EG", "Zynq UltraScale+"),
+    ("xcku040-ffva1156-2-e", "XCKU040", "Kintex UltraScale"), ("xcku5p-ffvb676-2-e", "XCKU5P", "Kintex UltraScale+"),
+    ("xcvu9p-flga2104-2L-e", "XCVU9P", "Virtex UltraScale+"), ("xcau15p-ffvb676-2-e", "XCAU15P", "Artix UltraScale+"),
+])
+def test_xilinx_parts_name_their_family(part: str, die: str | None, family: str | None) -> None:
+    assert (device_key(part)[0], family_of(part)) == (die, family)
+
+
+def test_a_7_series_placed_report_gives_its_packed_slices(fixture_text) -> None:
+    text, path = fixture_text("vivado/vivado2014.4_xc7a100t_utilization_placed.rpt")
+    records = {r.native_name: r for r in parse_text(text, path)}
+    assert [(records[n].unit, records[n].used, records[n].available, records[n].parent)
+            for n in ("Slice", "SLICEL", "SLICEM")] == [("SLICE", 268, 15850, None), ("SLICE", 198, None, "Slice"),
+                                                        ("SLICE", 70, None, "Slice")]
 
 
 def test_ice40_ultraplus_blocks_have_their_classes(fixture_text) -> None:

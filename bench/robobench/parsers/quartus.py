@@ -14,6 +14,7 @@ temperature is read as a number, and the records come from the slowest corner at
 from __future__ import annotations
 
 import re
+from collections.abc import Callable
 
 from robobench.errors import ParseError
 from robobench.parsers.common import RecordMaker, iso_date, number, report_lines, require_complete
@@ -28,6 +29,7 @@ VERSION = re.compile(r"^(?P<version>\d+\.\d+(?:\.\d+)?(?:std|pro)?(?:\.\d+)?)\s+
 VERSION_IN_TITLE = re.compile(r"Version (?P<version>\d+\.\d+(?:\.\d+)?(?:std|pro)?(?:\.\d+)?) Build\b")
 SUMMARY_TITLES = ("; Fitter Summary", "; Flow Summary")
 FMAX_TITLE = re.compile(r"^; (?P<corner>(?P<model>Slow|Fast)\b.*?(?:(?P<temperature>-?\d+)C)?) Model Fmax Summary\s*;")
+TOC_ENTRY = re.compile(r"^\s*\d+\. (?P<title>.+?)\s*$")
 STATUS_DATE = re.compile(r"^Successful - (?P<date>.+)$")
 
 
@@ -126,6 +128,22 @@ def _table(lines: list[str], title: int, path: str) -> list[tuple[int, list[str]
     raise ParseError(path, len(lines), f"the end of the table {lines[title].strip(' ;')!r}", "end of file")
 
 
+def _require_listed(lines: list[str], path: str, read: Callable[[str], bool]) -> None:
+    """A report cut between two tables ends at a line break like a whole one; its Table of Contents still lists
+    what it held. Every listed table the reader reads must be there, or the figures read would be partial (an Fmax
+    without its setup verdict, a cooler corner's Fmax for the hottest's)."""
+    at = next((i for i, line in enumerate(lines) if line.strip(" ;") == "Table of Contents"), None)
+    if at is None:
+        return
+    for line in lines[at + 2:]:
+        entry = TOC_ENTRY.match(line)
+        if entry is None:
+            return
+        if read(entry.group("title")) and _titled(lines, entry.group("title")) is None:
+            raise ParseError(path, len(lines), f"the table {entry.group('title')!r} its Table of Contents lists",
+                             "the end of the file")
+
+
 def _titled(lines: list[str], title: str) -> int | None:
     return next((i for i, line in enumerate(lines) if line.startswith(";") and line.strip(" ;") == title), None)
 
@@ -150,6 +168,8 @@ def parse_timing_report(text: str, path: str) -> list[Record]:
     when the same corner's setup slack is not negative."""
     require_complete(text, path)
     lines = report_lines(text)
+    _require_listed(lines, path, lambda title: title == "Clocks" or title in TIMING_SUMMARY_TITLES
+                    or title.endswith(("Model Fmax Summary", "Model Setup Summary")))
     corners = []
     for index, line in enumerate(lines):
         title = FMAX_TITLE.match(line)

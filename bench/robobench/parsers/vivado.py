@@ -30,6 +30,8 @@ HEADER_FIELD = re.compile(r"^\| (?P<key>Tool Version|Date|Device|Design State)\s
 VERSION = re.compile(r"Vivado v\.(\d+\.\d+(?:\.\d+)?)")
 RESOURCE_SECTIONS = (("Slice Logic", "CLB Logic"), ("Memory", "BLOCKRAM"), ("DSP", "ARITHMETIC"),
                      ("IO and GT Specific", "I/O"), ("Clocking", "CLOCK"))
+DISTRIBUTION_SECTIONS = ("Slice Logic Distribution", "CLB Logic Distribution")
+SITE_ROWS = {"Slice": None, "SLICEL": "Slice", "SLICEM": "Slice", "CLB": None, "CLBL": "CLB", "CLBM": "CLB"}  # parent
 LAST_SECTION = "Instantiated Netlists"  # every utilization report ends with it: its absence means a cut file
 
 
@@ -97,6 +99,31 @@ def parse_utilization(text: str, path: str) -> list[Record]:
             used = number(row[used_at], path, 1, f"a count for {name!r}")
             available = number(available_text, path, 1, f"an available count for {name!r}") if available_text else None
             records.append(maker.count(name, used, available, parent=parent))
+    return records + _sites(path, sections, maker)
+
+
+def _sites(path: str, sections: dict[str, str], maker: RecordMaker) -> list[Record]:
+    """The slices (7-series) or CLBs (UltraScale) the placer filled, from the Logic Distribution section that a
+    placed report has: the unit a packed count compares in. Only those rows: the others repeat the logic section's
+    counts or are not counts ("36(Lost)")."""
+    title = next((name for name in DISTRIBUTION_SECTIONS if name in sections), None)
+    if title is None:
+        return []
+    rows = _rows(sections[title])
+    header = [cell.strip() for cell in rows[0]] if rows else []
+    if "Site Type" not in header or "Used" not in header or "Available" not in header:
+        raise ParseError(path, 1, f"'Site Type | Used | ... | Available' in section {title!r}", repr(header))
+    records = []
+    for row in rows[1:]:
+        if len(row) != len(header):
+            raise ParseError(path, 1, f"{len(header)} columns in section {title!r}", f"{len(row)}")
+        name = row[header.index("Site Type")].strip()
+        if name in SITE_ROWS:
+            available = row[header.index("Available")].strip()
+            records.append(maker.count(
+                name, number(row[header.index("Used")], path, 1, f"a count for {name!r}"),
+                number(available, path, 1, f"an available count for {name!r}") if available else None,
+                parent=SITE_ROWS[name]))
     return records
 
 
