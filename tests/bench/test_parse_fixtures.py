@@ -56,6 +56,14 @@ HEADLINES: dict[str, dict] = {
             "Number of registers": (131, 4941), "Number of SLICEs": (76, 2160), "Number of LUT4s": (151, 4320),
             "Number of PIO sites used": (156, 207), "Number of PIO sites used (JTAG)": (4, None),
             "Number of block RAMs": (0, 10), "Number of DCCA": (0, 8), "Number of PLLs": (0, 2), "EFB used": (0, 1)}),
+    # MachXO3LF: its block RAM is the 9-Kbit EBR too (an SP8KC, 4096 x 1), 26 on the 6900.
+    D + "diamond3.13_lcmxo3lf-6900c_iarpa_qmod.mrp": dict(
+        device="LCMXO3LF-6900C-5BG256C", family="MachXO3", version="3.13.0.56.2", date="2024-07-05T17:16:18",
+        counts={"Number of registers": (13, 7485), "PFU registers": (12, 6864), "Number of SLICEs": (11, 3432),
+                "Number of LUT4s": (22, 6864), "Number used as ripple logic": (14, None),
+                "Number of PIO sites used": (7, 207), "Number of block RAMs": (1, 26), "Number of DCCA": (0, 8),
+                "Number of PLLs": (0, 2), "EFB used": (0, 1)},
+        classes={"Number of block RAMs": ("bram", "EBR9K"), "Number used as ripple logic": ("carry", "LUT4")}),
     D + "diamond3.13_lfe5u85f_sdr_hls_top_impl.par": dict(
         device="LFE5U-85F-6BG381", version="3.13.0.56.2", counts={
             "PIO (prelim)": (22, 365), "PIO (prelim) bonded": (22, 205), "SLICE": (1681, 41820), "EBR": (1, 208),
