@@ -114,6 +114,12 @@ HEADLINES: dict[str, dict] = {
             "Slice LUTs": (93, 63400), "Slice Registers": (106, 126800), "Bonded IOB": (34, 210)}),
     # Setup WNS 8.939 and 3.941 ns on 13.474 and 10.105 ns periods: 1000 / 4.535 and 1000 / 6.164 MHz. The MMCM's
     # input sys_clk, its feedback and clk_out2 (one ODDR) have only pulse-width checks, so no Fmax.
+    # 1000 / (10.000 - 2.621) and, the MMCM's output indented under its input, 1000 / (6.782 - 0.360); the RF data
+    # converters' clocks and the MMCM's input have pulse-width checks only, or none at all: no Fmax.
+    "vivado/vivado2024.1_xczu48dr_rfsoc_timing_summary_routed.rpt": dict(
+        device="xczu48dr-ffvg1517", family="Zynq UltraScale+ RFSoC", version="2024.1", date="2024-12-10T11:21:39",
+        fmax={"clk_pl_0": (135.52, 100.0, True), "clk_out1_design_1_clk_wiz_0_0": (155.715, 147.457, True)},
+        absent=("RFADC2_CLK", "RFADC0_CLK", "design_1_i/clk_wiz_0/inst/clk_in1")),
     ULTRASCALE: dict(
         device="xczu48dr-ffvg1517-2-e", family="Zynq UltraScale+ RFSoC", version="2024.1", date="2024-12-10T11:19:10",
         counts={"CLB LUTs": (29992, 425280), "CLB Registers": (25689, 850560), "CARRY8": (91, 53160),
