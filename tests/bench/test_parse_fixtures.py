@@ -170,7 +170,8 @@ HEADLINES: dict[str, dict] = {
         device="5CEBA4F23C7", version="15.1.0", counts={
             "Logic utilization (in ALMs)": (1288, 18480), "Total registers": (1409, None), "Total pins": (59, 224),
             "Total block memory bits": (78848, 3153920), "Total RAM Blocks": (14, 308),
-            "Total DSP Blocks": (0, 66), "Total PLLs": (0, 4)}),
+            "Total DSP Blocks": (0, 66), "Total PLLs": (0, 4)},
+        classes={"Total RAM Blocks": ("bram", "M10K"), "Logic utilization (in ALMs)": ("logic", "ALM")}),
     "quartus/quartus15.1_cycloneV_5ceba4_de0cv.flow.rpt": dict(
         device="5CEBA4F23C7", version="15.1.0", counts={
             "Logic utilization (in ALMs)": (1288, 18480), "Total pins": (59, 224),

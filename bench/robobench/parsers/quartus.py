@@ -83,17 +83,22 @@ def parse_fit_summary(text: str, path: str) -> list[Record]:
             available: float | None = number(used_of.group("available"), path, number_line, "a count")
         else:
             used, available = number(value, path, number_line, f"a count for {key!r}"), None
+        unit = RAM_BLOCK_OF_FAMILY.get(fields["Family"]) if key == "Total RAM Blocks" else None
         if top is None or indent <= top[0]:
             top = (indent, key)
-            records.append(maker.count(key, used, available))
+            records.append(maker.count(key, used, available, unit=unit))
         else:
-            records.append(maker.count(key, used, available, parent=top[1]))
+            records.append(maker.count(key, used, available, parent=top[1], unit=unit))
     records += _ram_blocks(lines, path, maker, records)
     if not any(r.resource == "logic" and r.parent is None for r in records):
         raise ParseError(path, 1, "a logic count ('Total logic elements' or 'Logic utilization')", "none")
     return records
 
 
+# "Total RAM Blocks" counts the family's own block: 10-Kbit M10K on Cyclone V and Arria V, 20-Kbit M20K on the
+# Stratix V and on the families after it (Intel's device handbooks); elsewhere it stays a "RAM block".
+RAM_BLOCK_OF_FAMILY = {"Cyclone V": "M10K", "Arria V": "M10K", "Arria V GZ": "M20K", "Stratix V": "M20K",
+                       "Arria 10": "M20K", "Cyclone 10 GX": "M20K", "Stratix 10": "M20K", "Agilex": "M20K"}
 RAM_BLOCK_ROWS = ("M4Ks", "M9Ks", "M10K blocks", "M20K blocks", "M144Ks")
 
 
