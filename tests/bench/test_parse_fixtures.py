@@ -120,6 +120,19 @@ HEADLINES: dict[str, dict] = {
         device="xczu48dr-ffvg1517", family="Zynq UltraScale+ RFSoC", version="2024.1", date="2024-12-10T11:21:39",
         fmax={"clk_pl_0": (135.52, 100.0, True), "clk_out1_design_1_clk_wiz_0_0": (155.715, 147.457, True)},
         absent=("RFADC2_CLK", "RFADC0_CLK", "design_1_i/clk_wiz_0/inst/clk_in1")),
+    # A Spartan-7 camera design (Vivado 2025.1): its slices as placed, 50 block RAM tiles of 36 Kbit.
+    "vivado/vivado2025.1_xc7s50_colortrace_post_place_util.rpt": dict(
+        device="xc7s50csga324-1", family="Spartan-7", version="2025.1", date="2025-12-09T13:50:28", counts={
+            "Slice LUTs": (6576, 32600), "Slice Registers": (4719, 65200), "Block RAM Tile": (50, 75),
+            "RAMB18": (8, 150), "DSPs": (23, 120), "Bonded IOB": (72, 210), "MMCME2_ADV": (1, 5),
+            "PLLE2_ADV": (1, 5), "Slice": (2018, 8150)}),
+    # Its routed timing misses: the HDMI pixel clock, two levels under the board's clock, has setup WNS -7.626 ns on
+    # 13.468 ns, 1000 / 21.094 = 47.407 MHz against 74.25 asked, not met; the camera's 1000 / (5.000 - 0.038).
+    # The board clock, the TMDS clock and the feedback clocks have pulse-width checks only.
+    "vivado/vivado2025.1_xc7s50_colortrace_post_route_timing_summary.rpt": dict(
+        device="7s50-csga324", family="Spartan-7", version="2025.1", date="2025-12-09T13:51:16",
+        fmax={"clk_pixel_cw_hdmi": (47.407, 74.25, False), "clk_camera_cw_fast": (201.532, 200.0, True)},
+        absent=("gclk", "clk_100_cw_fast", "clk_tmds_cw_hdmi", "clkfbout_cw_hdmi", "clk_xc_cw_fast")),
     ULTRASCALE: dict(
         device="xczu48dr-ffvg1517-2-e", family="Zynq UltraScale+ RFSoC", version="2024.1", date="2024-12-10T11:19:10",
         counts={"CLB LUTs": (29992, 425280), "CLB Registers": (25689, 850560), "CARRY8": (91, 53160),
