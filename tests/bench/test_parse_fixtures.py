@@ -216,6 +216,11 @@ HEADLINES: dict[str, dict] = {
             "INV": (1, None)},
         classes={"FDRE": ("ff", "FF"), "CARRY4": ("carry", "CARRY4"), "IBUF": ("io", "IOB"),
                  "BUFG": ("clock_buffer", "BUFG"), "INV": ("logic", "INV")}),
+    # yosys 0.7, in the layout a real 0.7 log prints (its stat block and closing lines; see SOURCES.tsv): a log
+    # that begins at its statistics is still a yosys log, and its version is 0.7, not 0.70.
+    "yosys/yosys0.7-layout_synth_ice40_documented_yosys.log": dict(
+        device=None, family="iCE40", version="0.7", counts={"SB_CARRY": (23, None), "SB_DFF": (24, None),
+                                                            "SB_LUT4": (7, None)}),
     "yosys/yosys0.9+4081_synth_ice40_up5k_picosoc_yosys.log": dict(
         device=None, family="iCE40", version="0.9+4081", counts={
             "SB_LUT4": (3351, None), "SB_CARRY": (770, None), "SB_DFFESR": (344, None), "SB_RAM40_4K": (4, None),
@@ -525,6 +530,15 @@ def test_a_timing_report_cut_between_its_tables_is_refused(fixture_text) -> None
     assert cut.endswith("\n\n\n")
     with pytest.raises(ParseError, match=r"sta\.rpt:\d+: expected the table 'Slow 1200mV 85C Model Setup Summary' "
                                          r"its Table of Contents lists"):
+        parse_text(cut, path)
+
+
+def test_a_yosys_log_without_its_banner_cut_before_its_version_is_refused(fixture_text) -> None:
+    # The property test's find: cut after "End of script.", the counts came without the version the whole log gives.
+    text, path = fixture_text("yosys/yosys0.7-layout_synth_ice40_documented_yosys.log")
+    cut = text[: text.index("Yosys 0.7 (")]
+    with pytest.raises(ParseError, match=r"yosys\.log:24: expected the 'Yosys <version>' line yosys prints after "
+                                         r"'End of script\.'"):
         parse_text(cut, path)
 
 

@@ -45,7 +45,8 @@ READERS = [
            and '"creator": "Next Generation Place and Route' in h, nextpnr.parse_routed_netlist),
     Reader("yosys log", lambda n, h: bool(re.search(r"^\s*\|\s+yosys -- Yosys Open SYnthesis Suite|"
                                                     r"^-- (?:Running command|Executing script)|"
-                                                    r"^\d+\. Executing .* frontend", h, re.M)),
+                                                    r"^\d+\. Executing .* frontend|"
+                                                    r"^\d+(?:\.\d+)*\. Printing statistics\.$", h, re.M)),
            yosys.parse_log),
     Reader("nextpnr log", lambda n, h: h.startswith("Info: ") or "\nInfo: Logic utilisation before packing" in h,
            nextpnr.parse_log),

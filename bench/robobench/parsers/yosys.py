@@ -1,10 +1,11 @@
 # SPDX-License-Identifier: MIT
-"""Yosys statistics: the ``stat`` text of a yosys log (0.9 to 0.70) and ``stat -json``.
+"""Yosys statistics: the ``stat`` text of a yosys log (0.7 to 0.70) and ``stat -json``.
 
 Two text layouts exist. Up to about 0.4x: ``Number of cells: N`` followed by ``  TYPE  COUNT`` lines.
 Newer: count first (``  N cells`` then ``  COUNT   TYPE``), with lib cells listed under ``submodules``.
 A log may print statistics several times (after synth, after a later pass): the last block is final, and a
-log without yosys' closing "End of script." is a cut or failed run, so it is refused.
+log without yosys' closing "End of script." is a cut or failed run, so it is refused; so is one without its
+banner that stops before the version line yosys prints after it.
 In a design of several modules, the ``=== design hierarchy ===`` part holds the whole design's totals.
 Every block is checked: its cell types must add up to its cell count, so a cut or garbled block is an
 error, not a smaller number.
@@ -118,11 +119,17 @@ def parse_log(text: str, path: str, device: str | None = None) -> list[Record]:
     """The final statistics block of a yosys log (or a file holding yosys' stat output)."""
     require_complete(text, path)
     lines = report_lines(text)
-    if not any(line.startswith("End of script.") for line in lines[-10:]):
+    closing = next((i for i in range(len(lines) - 1, max(len(lines) - 10, 0) - 1, -1)
+                    if lines[i].startswith("End of script.")), None)
+    if closing is None:
         raise ParseError(path, len(lines), "yosys' closing 'End of script.' line", "end of file")
     version = next((m.group(1) for m in map(VERSION.search, lines[:60]) if m), None)
+    # without its banner, the version is the line yosys (0.7 on) prints just after "End of script.": a log that
+    # ends before it was cut there
+    version = version or next((m.group(1) for m in map(VERSION.match, lines[closing + 1:closing + 4]) if m), None)
     if version is None:
-        version = next((m.group(1) for m in map(VERSION.search, reversed(lines[-5:])) if m), None)
+        raise ParseError(path, len(lines), "the 'Yosys <version>' line yosys prints after 'End of script.'",
+                         "end of file")
     starts = [i for i, line in enumerate(lines) if STATISTICS.match(line)]
     if not starts:
         raise ParseError(path, 1, "a yosys 'Printing statistics.' section", "none")
