@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: MIT
 """The plots, PNG and SVG (matplotlib, no display): Fig. 9 style grouped bars of each app's resource use in
 percent of the part, toolchains side by side, and the same per device family for Table 5; each app's Fmax per
-clock against twice its constraint; and every tracked metric's trend over the runs recorded in the store that
-changed it."""
+clock against its goal, a multiple of its constraint (goals.FMAX_MARGIN); and every tracked metric's trend over
+the runs recorded in the store that changed it."""
 
 from __future__ import annotations
 
@@ -172,7 +172,7 @@ def fmax(results: pd.DataFrame, directory: Path) -> list[Path]:
         bars = axis.bar(range(len(clocks)), clocks["fmax_mhz"].astype(float), label="Fmax (nextpnr, after routing)")
         axis.bar_label(bars, fmt="%.1f", fontsize=6, padding=1)
         axis.scatter(range(len(clocks)), FMAX_MARGIN * clocks["constraint_mhz"].astype(float), color="red", marker="_",
-                     s=400, label="goal: twice the clock it must run at (2 x its constraint)", zorder=3)
+                     s=400, label=f"goal: {FMAX_MARGIN} x the clock it must run at (its constraint)", zorder=3)
         axis.set_xticks(range(len(clocks)), labels, fontsize=6, rotation=60, ha="right")
         axis.set_ylim(0, 1.15 * float(clocks["fmax_mhz"].max()))
         axis.legend(fontsize="small", loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=2, frameon=False)
