@@ -195,6 +195,19 @@ GOWIN_EDA: dict[str, ClassUnit] = {
     "DCS": ("clock_buffer", "DCS"),
     "DQCE": ("clock_buffer", "DQCE"),
     "CLKDIV": ("clock_buffer", "CLKDIV"),
+    # 1.9.9 on: the BSRAM and DSP rows broken down by primitive (each under the count it makes up), the IO logic,
+    # and the Clock Resource Usage Summary
+    **{name: ("bram", "BSRAM") for name in ("SP", "SPX9", "SDPB", "SDPX9B", "DPB", "DPX9B", "ROM", "ROMX9", "pROM",
+                                             "pROMX9")},
+    **{name: ("dsp", name) for name in ("MULT9X9", "MULT18X18", "MULT36X36", "MULTALU18X18", "MULTALU36X18",
+                                         "MULTADDALU18X18", "ALU54D", "PADD9", "PADD18")},
+    "IOLOGIC": ("other", "IO logic"),
+    **{name: ("other", "IO logic") for name in ("OSER4", "OSER8", "OSER10", "OVIDEO", "IDES4", "IDES8", "IDES10",
+                                                 "IVIDEO", "ODDR", "ODDRC", "IDDR", "IDDRC")},
+    "rPLL": ("pll", "PLL"),
+    "PRIMARY": ("clock_buffer", "PRIMARY"),
+    "LW": ("clock_buffer", "LW"),
+    "GCLK_PIN": ("io", "GCLK pin"),
 }
 
 # iCE40 flip-flops come in a dozen flavours (SB_DFF, SB_DFFE, SB_DFFESR, ...), PLLs in five: one rule each.

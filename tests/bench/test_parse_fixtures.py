@@ -23,6 +23,8 @@ ISE_MRP = "ise/ise14.7_xc6slx9_adc_spartan6_top_map.mrp"
 ISE_TWR = "ise/ise14.7_xc3s1200e_ov7670_vga_timing_synch.twr"
 GOWIN_PNR = "gowin/gowin1.9.8.07_gw1nr9_tangnano9k_riscv_monitor.rpt.txt"
 GOWIN_TIMING = "gowin/gowin1.9.8.07_gw1nr9_tangnano9k_riscv_monitor_tr_content.html"
+GOWIN_PNR_112 = "gowin/gowin1.9.12.01_gw2ar18_tangnano20k_a2fpga.rpt.txt"
+GOWIN_TIMING_112 = "gowin/gowin1.9.12.01_gw2ar18_tangnano20k_a2fpga_tr_content.html"
 ICECUBE2_PLACER = "icecube2/icecube2-2020.12_ice40lp8k_fpga_led_display_sbtplacer.log"
 ICECUBE2_SYNPLIFY = "icecube2/synplify-l2016.09l_ice40lp8k_fpga_led_display_template.srr"
 ICECUBE2_REPORT = "icecube2/icecube2-2020.12_ice40lp8k_usb_cdc_loopback_sbt.rpt"
@@ -306,6 +308,24 @@ HEADLINES: dict[str, dict] = {
             "Logic": (320, 8640), "LUT": (297, 8640), "ALU": (23, 6480), "Register": (74, 6693),
             "Logic Register as FF": (73, 6480), "CLS": (179, 4320), "I/O Port": (16, None), "BSRAM": (0, 26),
             "PLL": (0, 2)}),
+    # GOWIN EDA 1.9.12 on the Tang Nano 20K's GW2AR-18: the utilization in a column of its own, a fractional DSP
+    # count (14.75 of 24 blocks: a 9x9 multiplier is a quarter of one), the BSRAM and DSP primitives under their
+    # block, and the PLLs, which from 1.9.9 only the Clock Resource Usage Summary counts.
+    GOWIN_PNR_112: dict(
+        device="GW2AR-LV18QN88C8/I7", family="Gowin", version="1.9.12.01", date="2026-08-01T14:19:16", counts={
+            "Logic": (13963, 20736), "LUT": (10882, 20736), "ALU": (1605, 15552), "SSRAM(RAM16)": (242, None),
+            "Register": (7681, 15915), "Logic Register as FF": (7607, 15552), "CLS": (8770, 10368),
+            "I/O Port": (45, 66), "BSRAM": (28, 46), "DPB": (18, 46), "DSP": (14.75, 24), "MULT9X9": (7, None),
+            "rPLL": (2, 2), "CLKDIV": (1, 8)},
+        classes={"DPB": ("bram", "BSRAM"), "MULTADDALU18X18": ("dsp", "MULTADDALU18X18"), "rPLL": ("pll", "PLL"),
+                 "OSER10": ("other", "IO logic")}),
+    # Its timing: four clocks with paths, each met; the 27 MHz input, the HDMI clock and the PLLs' unused outputs
+    # ("No timing paths to get frequency of ...") have no Fmax.
+    GOWIN_TIMING_112: dict(
+        device="GW2AR-LV18QN88C8/I7", family="Gowin", version="1.9.12.01", date="2026-08-01T14:19:17", fmax={
+            "spi_sclk": (166.978, 4.0, True), "clk_sdram": (114.252, 108.0, True), "clk_logic": (79.813, 54.0, True),
+            "clk_pixel": (42.916, 27.0, True)},
+        absent=("clk", "clk_hdmi", "clk_hdmi_inst/rpll_inst/CLKOUTD.default_gen_clk")),
     GOWIN_TIMING: dict(
         device="GW1NR-LV9QN88PC6/I5", family="Gowin", version="1.9.8.07", date="2023-11-20T22:45:04",
         fmax={"clk_27mhz": (83.6, 50.0, True)}),
@@ -628,6 +648,25 @@ def test_gowin_logic_is_counted_once_in_its_parts(fixture_text) -> None:
     assert parts == {"LUT": 297, "ALU": 23, "ROM16": 0, "SSRAM(RAM16)": 0}
     assert logic.used == parts["LUT"] + parts["ALU"] + parts["ROM16"] == 320
     assert not any("," in r.native_name for r in records)  # the "--LUT,ALU,ROM16" row is not a second total
+
+
+def test_gowin_logic_counts_its_ram16_as_six_lut4_sites(fixture_text) -> None:
+    """GOWIN EDA 1.9.12's Logic total holds each SSRAM (RAM16) as six LUT4 sites, as the report's own numbers add
+    up (13963 = 10882 + 1605 + 24 + 6 x 242), so the parts are read as printed and none is a second total."""
+    records = parse_text(*fixture_text(GOWIN_PNR_112))
+    logic = next(r for r in records if r.native_name == "Logic")
+    parts = {r.native_name: r.used for r in records if r.parent == "Logic"}
+    assert parts == {"LUT": 10882, "ALU": 1605, "ROM16": 24, "SSRAM(RAM16)": 242}
+    assert logic.used == parts["LUT"] + parts["ALU"] + parts["ROM16"] + 6 * parts["SSRAM(RAM16)"] == 13963
+
+
+def test_a_gowin_timing_report_cut_before_its_slack_summary_is_refused(fixture_text) -> None:
+    # The property test's find: cut after the Fmax table, the clocks came without their verdicts.
+    text, path = fixture_text(GOWIN_TIMING_112)
+    cut = text[: text.index('<h2><a name="Total_Negative_Slack_Report">')]
+    with pytest.raises(ParseError, match=r"tr_content\.html:\d+: expected the 'Total Negative Slack Summary' after "
+                                         r"the Fmax table"):
+        parse_text(cut, path)
 
 
 def test_icecube2_statistics_name_the_summary_row_that_totals_them(fixture_text) -> None:

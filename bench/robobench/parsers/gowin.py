@@ -2,9 +2,11 @@
 """GOWIN EDA's place-and-route report (``impl/pnr/<project>.rpt.txt``): its Resource Usage Summary; and its timing
 report (``impl/pnr/<project>_tr_content.html``): the Max Frequency Summary.
 
-Rows are ``  Name | used/available  P%``, ``| used`` or, for an unused block, ``| 0%``; a breakdown row starts
-with ``--`` and names the row above it as parent. The logic row's breakdown ``320(297 LUT, 23 ALU, 0 ROM16)``
-repeats the total and is read as its three parts. Part, tool version and date come from the PnR Messages.
+Rows are ``  Name | used/available  P%``, ``| used`` or, for an unused block, ``| 0%`` (GOWIN EDA 1.9.8); from
+1.9.9 the percentage has a column of its own (``| used/available | P%``, ``| used | -``), and a DSP count may be
+fractional (``14.75/24``: a 9x9 multiplier takes a quarter of a DSP block). A breakdown row starts with ``--`` and
+names the row above it as parent. The logic row's breakdown ``320(297 LUT, 23 ALU, 0 ROM16)`` repeats the total
+and is read as its three parts. Part, tool version and date come from the PnR Messages.
 """
 
 from __future__ import annotations
@@ -19,8 +21,10 @@ from robobench.taxonomy import GOWIN_EDA
 TITLE = "<Report Title>: PnR Report"
 MESSAGE = re.compile(r"^\s+<(?P<key>[^>]+)>:\s*(?P<value>.*?)\s*$")
 SUMMARY = "3. Resource Usage Summary"
-ROW = re.compile(r"^\s+(?P<child>--)?(?P<name>[^|]+?)\s*\|\s*(?P<value>.+?)\s*$")
-USED_OF = re.compile(r"^(?P<used>\d+)/(?P<available>\d+)\s+\d+%$")
+CLOCK_SUMMARY = "5. Clock Resource Usage Summary"  # 1.9.9 on; 1.9.8's "Global Clock Usage Summary" is not read
+ROW = re.compile(r"^\s+(?P<child>--)?(?P<name>[^|]+?)\s*\|\s*(?P<value>[^|]+?)\s*(?:\|\s*(?P<share>[^|]*?)\s*)?$")
+SHARE = re.compile(r"^(?:\d+%|-)$")  # the Utilization column, 1.9.9 on
+USED_OF = re.compile(r"^(?P<used>\d+(?:\.\d+)?)/(?P<available>\d+)(?:\s+\d+%)?$")
 PARTS = re.compile(r"^(?P<total>\d+)\((?P<parts>[^)]*)\)$")
 PART = re.compile(r"^(?P<used>\d+) (?P<name>\S+)$")
 
@@ -46,6 +50,14 @@ def parse_pnr_report(text: str, path: str) -> list[Record]:
     start = next((i for i, line in enumerate(lines) if line.strip() == SUMMARY), None)
     if start is None:
         raise ParseError(path, len(lines), f"the {SUMMARY!r}", "end of file")
+    records = _summary_rows(lines, start, path, maker)
+    # From 1.9.9 the PLLs are counted here, no longer in the Resource Usage Summary.
+    clocks = next((i for i, line in enumerate(lines) if line.strip() == CLOCK_SUMMARY), None)
+    return records + (_summary_rows(lines, clocks, path, maker) if clocks is not None else [])
+
+
+def _summary_rows(lines: list[str], start: int, path: str, maker: RecordMaker) -> list[Record]:
+    """The rows of the summary table under a section's title line, up to its closing '=====' rule."""
     records: list[Record] = []
     parent: str | None = None
     rules = 0
@@ -57,9 +69,11 @@ def parse_pnr_report(text: str, path: str) -> list[Record]:
             rules += 1
             continue
         row = ROW.match(lines[index])
-        if rules < 2 or not row or row.group("name") == "Resources":
+        if rules < 2 or not row or row.group("name") in ("Resources", "Clock Resource"):
             continue
         name, value = row.group("name"), row.group("value")
+        if row.group("share") is not None and not SHARE.match(row.group("share")):
+            raise ParseError(path, index + 1, f"a utilization 'N%' or '-' for {name!r}", repr(row.group("share")[:40]))
         if parts := PARTS.match(value):  # the logic row's own breakdown: its parts, not the total again
             for part in (p.strip() for p in parts.group("parts").split(",")):
                 found = PART.match(part)
@@ -73,7 +87,7 @@ def parse_pnr_report(text: str, path: str) -> list[Record]:
         else:
             parent = name
             records.append(maker.count(name, used, available))
-    raise ParseError(path, len(lines), "the Resource Usage Summary's closing '=====' rule", "end of file")
+    raise ParseError(path, len(lines), f"the {lines[start].strip()!r} table's closing '=====' rule", "end of file")
 
 
 TIMING_TITLE = "<title>Timing Analysis Report</title>"
@@ -103,7 +117,7 @@ def parse_timing_report(text: str, path: str) -> list[Record]:
     met when its setup TNS in the Total Negative Slack Summary is zero."""
     require_complete(text, path)
     messages = {row[0]: row[1] for _, row in _html_table(text, "Message", path) if len(row) >= 2}
-    version = re.match(r"^V(\S+)", messages.get("Version", ""))
+    version = re.match(r"^V(\S+)", messages.get("Tool Version") or messages.get("Version", ""))  # 1.9.12 / 1.9.8
     created = messages.get("Created Time")
     maker = RecordMaker(path, "gowin", version.group(1) if version else None, messages.get("Part Number"),
                         GOWIN_EDA, iso_date(created, (CTIME,)) if created else None)
@@ -114,8 +128,13 @@ def parse_timing_report(text: str, path: str) -> list[Record]:
     if header[:4] != ["NO.", "Clock Name", "Constraint", "Actual Fmax"]:
         raise ParseError(path, header_line, "'NO. | Clock Name | Constraint | Actual Fmax' columns",
                          repr(header[:4]))
-    setup_tns = {row[0]: row[2] for _, row in _html_table(text, "Total_Negative_Slack_Report", path)[1:]
-                 if len(row) >= 3 and row[1] == "Setup"}
+    # The summary GOWIN EDA prints after the Fmax table (1.9.8 and 1.9.12): without it the report was cut there,
+    # and its clocks would lose their verdicts.
+    tns = _html_table(text, "Total_Negative_Slack_Report", path)
+    if not tns:
+        raise ParseError(path, len(report_lines(text)), "the 'Total Negative Slack Summary' after the Fmax table",
+                         "end of file")
+    setup_tns = {row[0]: row[2] for _, row in tns[1:] if len(row) >= 3 and row[1] == "Setup"}
     records = []
     for line, row in rows:
         if len(row) < 4:
