@@ -108,21 +108,29 @@ YOSYS_INTEL: dict[str, ClassUnit] = {
 # code": 8640 on the GW1NR-9, its 8640 LUT4s), so a SLICE counts LUT4 sites, as GOWIN EDA's "Logic" does.
 GOWIN_FLIP_FLOPS = tuple(f"DFF{edge}{kind}" for edge in ("", "N") for kind in ("", "E", "S", "SE", "R", "RE",
                                                                                  "P", "PE", "C", "CE"))
+# GOWIN's primitives, by the names both yosys/nextpnr and GOWIN EDA's breakdown rows (1.9.9 on) give them.
+GOWIN_BSRAM = ("SP", "SPX9", "SDP", "SDPX9", "SDPB", "SDPX9B", "DP", "DPX9", "DPB", "DPX9B", "ROM", "ROMX9", "pROM",
+               "pROMX9", "BSRAM")
+GOWIN_DSP = ("MULT9X9", "MULT12X12", "MULT18X18", "MULT36X36", "MULTALU18X18", "MULTALU36X18", "MULTADDALU18X18",
+             "ALU54D")
+GOWIN_IO_LOGIC = ("ODDR", "ODDRC", "IDDR", "IDDRC")
+# Only GOWIN EDA's rows name these: nextpnr's report lists its unused pre-adder BELs, which as DSPs would be rows.
+GOWIN_EDA_DSP = ("PADD9", "PADD18")
+GOWIN_EDA_IO_LOGIC = ("OSER4", "OSER8", "OSER10", "OVIDEO", "IDES4", "IDES8", "IDES10", "IVIDEO")
+GOWIN_PLLS = ("rPLL", "PLLVR", "PLL", "PLLA")
 GOWIN: dict[str, ClassUnit] = {
     **{f"LUT{k}": ("logic", "LUT4") for k in range(1, 5)},
     **{f"MUX2_LUT{k}": ("logic", "MUX2") for k in range(5, 9)},
     **{name: ("ff", "FF") for name in GOWIN_FLIP_FLOPS},
     "SLICE": ("logic", "LUT4"),
     "ALU": ("carry", "ALU"),
-    **{name: ("bram", "BSRAM") for name in ("SP", "SPX9", "SDP", "SDPX9", "SDPB", "SDPX9B", "DP", "DPX9", "DPB",
-                                             "DPX9B", "ROM", "ROMX9", "pROM", "pROMX9", "BSRAM")},
+    **{name: ("bram", "BSRAM") for name in GOWIN_BSRAM},
     **{name: ("lutram", "RAM16") for name in ("RAM16S1", "RAM16S2", "RAM16S4", "RAM16SDP1", "RAM16SDP2",
                                                "RAM16SDP4", "RAMW")},
-    **{name: ("dsp", name) for name in ("MULT9X9", "MULT12X12", "MULT18X18", "MULT36X36", "MULTALU18X18",
-                                         "MULTALU36X18", "MULTADDALU18X18", "ALU54D")},
+    **{name: ("dsp", name) for name in GOWIN_DSP},
     **{name: ("io", "IOB") for name in ("IBUF", "OBUF", "IOBUF", "TBUF", "IOB", "ELVDS_OBUF", "TLVDS_OBUF")},
-    **{name: ("other", "IO logic") for name in ("ODDR", "ODDRC", "IDDR", "IDDRC")},
-    **{name: ("pll", "PLL") for name in ("rPLL", "PLLVR", "PLL", "PLLA")},
+    **{name: ("other", "IO logic") for name in GOWIN_IO_LOGIC},
+    **{name: ("pll", "PLL") for name in GOWIN_PLLS},
     "BUFG": ("clock_buffer", "BUFG"),
     "DQCE": ("clock_buffer", "DQCE"),
     "DCS": ("clock_buffer", "DCS"),
@@ -189,22 +197,17 @@ GOWIN_EDA: dict[str, ClassUnit] = {
     "Input Buf": ("io", "IOB"),
     "Output Buf": ("io", "IOB"),
     "Inout Buf": ("io", "IOB"),
-    "BSRAM": ("bram", "BSRAM"),
     "DSP": ("dsp", "DSP"),
-    "PLL": ("pll", "PLL"),
     "DCS": ("clock_buffer", "DCS"),
     "DQCE": ("clock_buffer", "DQCE"),
     "CLKDIV": ("clock_buffer", "CLKDIV"),
-    # 1.9.9 on: the BSRAM and DSP rows broken down by primitive (each under the count it makes up), the IO logic,
-    # and the Clock Resource Usage Summary
-    **{name: ("bram", "BSRAM") for name in ("SP", "SPX9", "SDPB", "SDPX9B", "DPB", "DPX9B", "ROM", "ROMX9", "pROM",
-                                             "pROMX9")},
-    **{name: ("dsp", name) for name in ("MULT9X9", "MULT18X18", "MULT36X36", "MULTALU18X18", "MULTALU36X18",
-                                         "MULTADDALU18X18", "ALU54D", "PADD9", "PADD18")},
+    # the BSRAM row and, 1.9.9 on, its and the DSP row's primitives (each under the count it makes up), the IO
+    # logic, the PLLs and the rest of the Clock Resource Usage Summary
+    **{name: ("bram", "BSRAM") for name in GOWIN_BSRAM},
+    **{name: ("dsp", name) for name in GOWIN_DSP + GOWIN_EDA_DSP},
     "IOLOGIC": ("other", "IO logic"),
-    **{name: ("other", "IO logic") for name in ("OSER4", "OSER8", "OSER10", "OVIDEO", "IDES4", "IDES8", "IDES10",
-                                                 "IVIDEO", "ODDR", "ODDRC", "IDDR", "IDDRC")},
-    "rPLL": ("pll", "PLL"),
+    **{name: ("other", "IO logic") for name in GOWIN_IO_LOGIC + GOWIN_EDA_IO_LOGIC},
+    **{name: ("pll", "PLL") for name in GOWIN_PLLS},
     "PRIMARY": ("clock_buffer", "PRIMARY"),
     "LW": ("clock_buffer", "LW"),
     "GCLK_PIN": ("io", "GCLK pin"),

@@ -77,26 +77,19 @@ def parse_utilization(text: str, path: str) -> list[Record]:
         rows = _rows(sections[title])
         if not rows:
             raise ParseError(path, 1, f"a table in section {title!r}", "none")
-        header = [cell.strip() for cell in rows[0]]
-        if "Site Type" not in header or "Used" not in header or "Available" not in header:
-            raise ParseError(path, 1, f"'Site Type | Used | ... | Available' in section {title!r}", repr(header))
-        used_at, available_at = header.index("Used"), header.index("Available")
         parents: list[tuple[int, str]] = []
-        for row in rows[1:]:
-            if len(row) != len(header):
-                raise ParseError(path, 1, f"{len(header)} columns in section {title!r}", f"{len(row)}")
-            raw = row[header.index("Site Type")]
+        for raw, used_text, available_text in _site_rows(path, title, rows):
             name = raw.strip().rstrip("*").strip()
             indent = len(raw) - len(raw.lstrip())
             while parents and parents[-1][0] >= indent:
                 parents.pop()
             parent = parents[-1][1] if parents else None
             parents.append((indent, name))
-            if name in seen or not row[used_at].strip():
+            if name in seen or not used_text.strip():
                 continue
             seen.add(name)
-            available_text = row[available_at].strip()
-            used = number(row[used_at], path, 1, f"a count for {name!r}")
+            available_text = available_text.strip()
+            used = number(used_text, path, 1, f"a count for {name!r}")
             available = number(available_text, path, 1, f"an available count for {name!r}") if available_text else None
             records.append(maker.count(name, used, available, parent=parent))
     return records + _sites(path, sections, maker)
@@ -109,22 +102,27 @@ def _sites(path: str, sections: dict[str, str], maker: RecordMaker) -> list[Reco
     title = next((name for name in DISTRIBUTION_SECTIONS if name in sections), None)
     if title is None:
         return []
-    rows = _rows(sections[title])
-    header = [cell.strip() for cell in rows[0]] if rows else []
-    if "Site Type" not in header or "Used" not in header or "Available" not in header:
-        raise ParseError(path, 1, f"'Site Type | Used | ... | Available' in section {title!r}", repr(header))
     records = []
-    for row in rows[1:]:
-        if len(row) != len(header):
-            raise ParseError(path, 1, f"{len(header)} columns in section {title!r}", f"{len(row)}")
-        name = row[header.index("Site Type")].strip()
+    for raw, used_text, available_text in _site_rows(path, title, _rows(sections[title])):
+        name, available = raw.strip(), available_text.strip()
         if name in SITE_ROWS:
-            available = row[header.index("Available")].strip()
             records.append(maker.count(
-                name, number(row[header.index("Used")], path, 1, f"a count for {name!r}"),
+                name, number(used_text, path, 1, f"a count for {name!r}"),
                 number(available, path, 1, f"an available count for {name!r}") if available else None,
                 parent=SITE_ROWS[name]))
     return records
+
+
+def _site_rows(path: str, title: str, rows: list[list[str]]) -> list[tuple[str, str, str]]:
+    """(Site Type as printed, Used, Available) of a section's table, its header checked and every row as wide."""
+    header = [cell.strip() for cell in rows[0]] if rows else []
+    if "Site Type" not in header or "Used" not in header or "Available" not in header:
+        raise ParseError(path, 1, f"'Site Type | Used | ... | Available' in section {title!r}", repr(header))
+    for row in rows[1:]:
+        if len(row) != len(header):
+            raise ParseError(path, 1, f"{len(header)} columns in section {title!r}", f"{len(row)}")
+    at = [header.index(column) for column in ("Site Type", "Used", "Available")]
+    return [(row[at[0]], row[at[1]], row[at[2]]) for row in rows[1:]]
 
 
 CLOCK_ROW = re.compile(r"^\s*(?P<clock>\S+)\s+\{[^}]*\}\s+(?P<period>\d+\.\d+)\s+(?P<frequency>\d+\.\d+)\s*$")

@@ -119,7 +119,7 @@ def parse_log(text: str, path: str, device: str | None = None) -> list[Record]:
     """The final statistics block of a yosys log (or a file holding yosys' stat output)."""
     require_complete(text, path)
     lines = report_lines(text)
-    closing = next((i for i in range(len(lines) - 1, max(len(lines) - 10, 0) - 1, -1)
+    closing = next((i for i in reversed(range(max(len(lines) - 10, 0), len(lines)))
                     if lines[i].startswith("End of script.")), None)
     if closing is None:
         raise ParseError(path, len(lines), "yosys' closing 'End of script.' line", "end of file")
