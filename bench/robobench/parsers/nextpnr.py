@@ -125,18 +125,24 @@ def clock_sources(top: dict, nets: list[str], hops: int = 32) -> dict[str, str]:
         bits = port.get("bits", []) if port.get("direction") in ("input", "inout") else []
         for index, bit in enumerate(bits, start=int(port.get("offset", 0))):
             ports[bit] = f"{name}[{index}]" if len(bits) > 1 else name
-    drivers: dict[object, tuple[str, str, list[object]]] = {}  # output bit -> (cell, port, the signals it follows)
-    for name, cell in top.get("cells", {}).items():
-        directions, connections = cell.get("port_directions", {}), cell.get("connections", {})
-        inputs = {port: [bit for bit in bits if isinstance(bit, int)]  # constants are strings ("0", "1", "x")
-                  for port, bits in connections.items() if directions.get(port) in ("input", "inout")}
-        signals = [bit for bits in inputs.values() for bit in bits]
-        for port, bits in connections.items():
-            if directions.get(port) == "output" and len(bits) == 1:
-                # A cell that passes several clocks side by side (GateMate's GLBOUT: GLB1 from USR_GLB1) follows
-                # the one input named after the output.
-                named = [signal for name_in, signal in inputs.items() if name_in.endswith(f"_{port}") and signal]
-                drivers[bits[0]] = (name, port, named[0] if len(named) == 1 else signals)
+    cells = top.get("cells", {})
+    drivers: dict[object, tuple[str, str]] = {}  # output bit -> (cell, port): inputs are looked at on the walk only
+    for name, cell in cells.items():
+        directions = cell.get("port_directions", {})
+        for port, bits in cell.get("connections", {}).items():
+            if len(bits) == 1 and directions.get(port) == "output":
+                drivers[bits[0]] = (name, port)
+
+    def followed(cell: dict, port: str) -> list[object]:
+        """The signals an output follows: the cell's input bits (constants are strings: "0", "1", "x"), or, for a
+        cell that passes several clocks side by side (GateMate's GLBOUT: GLB1 from USR_GLB1), the one input named
+        after the output."""
+        directions = cell.get("port_directions", {})
+        inputs = {name: [bit for bit in bits if isinstance(bit, int)]
+                  for name, bits in cell.get("connections", {}).items() if directions.get(name) in ("input", "inout")}
+        named = [signal for name, signal in inputs.items() if name.endswith(f"_{port}") and signal]
+        return named[0] if len(named) == 1 else [bit for bits in inputs.values() for bit in bits]
+
     found = {}
     for net in nets:
         bits = top.get("netnames", {}).get(net, {}).get("bits", [])
@@ -147,7 +153,8 @@ def clock_sources(top: dict, nets: list[str], hops: int = 32) -> dict[str, str]:
                 break
             if bit not in drivers:
                 break
-            cell, port, signals = drivers[bit]
+            cell, port = drivers[bit]
+            signals = followed(cells[cell], port)
             if not signals and cell.startswith(GLOBAL_BUFFER_PREFIX):  # fed by dedicated wiring, named after it
                 found[net] = cell.removeprefix(GLOBAL_BUFFER_PREFIX)
                 break
