@@ -26,7 +26,9 @@ from robobench.lock import holding
 
 SIM_BUILD = REPOSITORY / "build" / "sim"
 BENCH_HDL = Path(__file__).parent / "hdl"  # test-side Verilog wrappers
-BUILD_ARGS = ["-Wno-fatal"]
+# --timing: a bench may make a fast clock itself (a delay loop, run without a callback into the test at every
+# edge: the DVI bench in half the time of a cocotb clock); Verilator schedules delays with C++20 coroutines.
+BUILD_ARGS = ["-Wno-fatal", "--timing", "-CFLAGS", "-std=c++20"]
 
 
 def trace_format() -> str:

@@ -14,16 +14,15 @@ import cocotb
 import imageio.v3 as imageio
 import numpy as np
 from bench_parameters import param, setting
-from cocotb.clock import Clock
 from screen_checks import check_frames, show_two_frames
 
 from models import display, tmds
 
-NCAM, WIDTH, HEIGHT, ZOOM_SHIFT, PIXELS_PER_WORD = (
-    param(n) for n in ("NCAM", "WIDTH", "HEIGHT", "ZOOM_SHIFT", "PIXELS_PER_WORD"))
+# FAST_NS: the period of the 5x clock the bench makes itself (8: 125 MHz)
+NCAM, WIDTH, HEIGHT, ZOOM_SHIFT, PIXELS_PER_WORD, FAST_NS = (
+    param(n) for n in ("NCAM", "WIDTH", "HEIGHT", "ZOOM_SHIFT", "PIXELS_PER_WORD", "FAST_NS"))
 DUMP = Path(setting("DUMP"))
 PICTURE = Path(setting("PICTURE"))  # the first decoded frame, as a PNG
-FAST_NS = 8  # 125 MHz: five times the 25 MHz pixel clock
 LANES = 4
 
 
@@ -36,7 +35,6 @@ def lane_bits(dump: str) -> np.ndarray:
 
 @cocotb.test()
 async def two_frames_decoded_from_the_lanes(dut) -> None:
-    cocotb.start_soon(Clock(dut.clk_fast, FAST_NS, unit="ns").start())
     content = await show_two_frames(dut, NCAM, WIDTH, HEIGHT, PIXELS_PER_WORD, 5 * FAST_NS)
 
     bits = lane_bits(DUMP.read_text().strip())

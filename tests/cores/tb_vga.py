@@ -10,18 +10,16 @@ from pathlib import Path
 import cocotb
 import numpy as np
 from bench_parameters import param, setting
-from cocotb.clock import Clock
 from screen_checks import check_frames, show_two_frames
 
-NCAM, WIDTH, HEIGHT, ZOOM_SHIFT, BPC, PIXELS_PER_WORD = (
-    param(n) for n in ("NCAM", "WIDTH", "HEIGHT", "ZOOM_SHIFT", "BPC", "PIXELS_PER_WORD"))
+# CLOCK_NS: the period of the pixel clock the bench makes itself (40: 25 MHz)
+NCAM, WIDTH, HEIGHT, ZOOM_SHIFT, BPC, PIXELS_PER_WORD, CLOCK_NS = (
+    param(n) for n in ("NCAM", "WIDTH", "HEIGHT", "ZOOM_SHIFT", "BPC", "PIXELS_PER_WORD", "CLOCK_NS"))
 DUMP = Path(setting("DUMP"))
-CLOCK_NS = 40  # the 25 MHz pixel clock
 
 
 @cocotb.test()
 async def two_frames_timing_and_picture(dut) -> None:
-    cocotb.start_soon(Clock(dut.clk, CLOCK_NS, unit="ns").start())
     content = await show_two_frames(dut, NCAM, WIDTH, HEIGHT, PIXELS_PER_WORD, CLOCK_NS)
     table = np.loadtxt(DUMP, dtype=np.int64)
     hsync, vsync, rgb = table[:, 0], table[:, 1], table[:, 2:5]

@@ -17,8 +17,8 @@ SHOWN = REPOSITORY / "docs" / "dvi_decoded_frame.png"
 
 
 @pytest.mark.parametrize("parameters", [
-    {"NCAM": 1, "WIDTH": 80, "HEIGHT": 60, "ZOOM_SHIFT": 2, "PIXELS_PER_WORD": 3},
-    *([{"NCAM": 3, "WIDTH": 160, "HEIGHT": 120, "ZOOM_SHIFT": 0, "PIXELS_PER_WORD": 3}]
+    {"NCAM": 1, "WIDTH": 80, "HEIGHT": 60, "ZOOM_SHIFT": 2, "PIXELS_PER_WORD": 3, "FAST_NS": 8},
+    *([{"NCAM": 3, "WIDTH": 160, "HEIGHT": 120, "ZOOM_SHIFT": 0, "PIXELS_PER_WORD": 3, "FAST_NS": 8}]
       if os.environ.get("ROBOBENCH_SWEEP") == "1" else []),
 ], ids=lambda p: f"{p['NCAM']}x{p['WIDTH']}x{p['HEIGHT']}-zoom{1 << p['ZOOM_SHIFT']}")
 def test_dvi(parameters: dict[str, int]) -> None:

@@ -11,9 +11,9 @@ from robobench.cores import hdl_sources
 
 
 @pytest.mark.parametrize("parameters", [
-    {"NCAM": 3, "WIDTH": 160, "HEIGHT": 120, "ZOOM_SHIFT": 0, "BPC": 4, "PIXELS_PER_WORD": 3},
-    {"NCAM": 1, "WIDTH": 80, "HEIGHT": 60, "ZOOM_SHIFT": 2, "BPC": 2, "PIXELS_PER_WORD": 3},
-    {"NCAM": 2, "WIDTH": 160, "HEIGHT": 120, "ZOOM_SHIFT": 1, "BPC": 4, "PIXELS_PER_WORD": 1},
+    {"NCAM": 3, "WIDTH": 160, "HEIGHT": 120, "ZOOM_SHIFT": 0, "BPC": 4, "PIXELS_PER_WORD": 3, "CLOCK_NS": 40},
+    {"NCAM": 1, "WIDTH": 80, "HEIGHT": 60, "ZOOM_SHIFT": 2, "BPC": 2, "PIXELS_PER_WORD": 3, "CLOCK_NS": 40},
+    {"NCAM": 2, "WIDTH": 160, "HEIGHT": 120, "ZOOM_SHIFT": 1, "BPC": 4, "PIXELS_PER_WORD": 1, "CLOCK_NS": 40},
 ], ids=["3x160x120-4bit-packed", "1x80x60-zoom4-2bit-packed", "2x160x120-zoom2-pixel-words"])
 def test_vga(parameters: dict[str, int]) -> None:
     dump = SIM_BUILD / "vga_bench" / "_".join(f"{k}{v}" for k, v in sorted(parameters.items())) / "screen.txt"

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // dvi_bench: the vga core reading real frame buffers (buffered_screen), its picture (4 bits a channel, widened to 8
-// by repeating the nibble) and syncs through the dvi core. The test drives clk_fast (the 5x clock); the pixel clock
-// is clk_fast divided by five here, as the PLL's outputs are locked on the board. While `record` is high every
+// by repeating the nibble) and syncs through the dvi core. The bench makes clk_fast (the 5x clock, FAST_NS a period)
+// itself, a delay loop Verilator runs without a callback into the test at every edge (twice as fast as a cocotb
+// clock); the pixel clock is clk_fast divided by five here, as the PLL's outputs are locked on the board. While `record` is high every
 // clk_fast cycle appends the four lanes' two bits, {lane 3 .. lane 0} with each lane's first bit low, as two hex
 // digits to the dump file, so the test decodes the serial streams themselves. Test-side only.
 `default_nettype none
@@ -13,9 +14,9 @@ module dvi_bench #(
     parameter integer HEIGHT     = 60,
     parameter integer ZOOM_SHIFT = 2,
     parameter integer PIXELS_PER_WORD = 3,
+    parameter integer FAST_NS    = 8,
     localparam integer AW = `FRAME_ADDRESS_BITS(WIDTH * HEIGHT, PIXELS_PER_WORD)
 ) (
-    input  wire               clk_fast,
     output reg                clk,
     input  wire               rst,
     input  wire [NCAM-1:0]    filtered,
@@ -29,11 +30,14 @@ module dvi_bench #(
     input  wire               record
 );
 
+    reg       clk_fast;
     reg [2:0] divide;
     initial begin
+        clk_fast = 1'b0;
         divide = 3'd0;
         clk = 1'b0;
     end
+    always #(FAST_NS / 2) clk_fast = !clk_fast;
     always @(posedge clk_fast) begin
         divide <= (divide == 3'd4) ? 3'd0 : divide + 3'd1;
         clk <= (divide == 3'd4) || (divide < 3'd2);  // high for the first 3 of the 5 fast clocks

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 // vga_bench: the vga core reading real frame buffers (buffered_screen), with every pixel clock's output appended
-// to a text file while `record` is high, so a test can rebuild whole frames from the pins. Test-side only.
+// to a text file while `record` is high, so a test can rebuild whole frames from the pins. The bench makes its pixel
+// clock (CLOCK_NS a period) itself, a delay loop Verilator runs without a callback into the test at every edge.
+// Test-side only.
 `default_nettype none
 `include "frame_address.vh"
 
@@ -11,9 +13,9 @@ module vga_bench #(
     parameter integer ZOOM_SHIFT = 0,
     parameter integer BPC        = 4,
     parameter integer PIXELS_PER_WORD = 3,
+    parameter integer CLOCK_NS   = 40,
     localparam integer AW = `FRAME_ADDRESS_BITS(WIDTH * HEIGHT, PIXELS_PER_WORD)
 ) (
-    input  wire               clk,
     input  wire               rst,
     input  wire [NCAM-1:0]    filtered,
     input  wire [3*NCAM-1:0]  color,
@@ -31,6 +33,9 @@ module vga_bench #(
     output wire               vsync,
     output wire               active
 );
+
+    reg clk = 1'b0;
+    always #(CLOCK_NS / 2) clk = !clk;
 
     buffered_screen #(
         .NCAM(NCAM), .WIDTH(WIDTH), .HEIGHT(HEIGHT), .ZOOM_SHIFT(ZOOM_SHIFT), .BPC(BPC),
