@@ -28,28 +28,13 @@ from collections.abc import Callable, Sequence
 from importlib import metadata
 from pathlib import Path
 
-import pandas as pd
-
-from robobench import imports, matrix, pipeline, plan, regress
 from robobench.cores import REPOSITORY
 from robobench.errors import RobobenchError
-from robobench.goals import write_goals
+from robobench.names import REPORT_NAME, RESULTS_NAME, STORE_NAME
 from robobench.parsers.common import ReportNote
-from robobench.parsers.detect import parse_paths
-from robobench.plots import DEFAULT_COMPARE
-from robobench.publish import publish, write_every_table
-from robobench.records import RECORD_COLUMNS
-from robobench.report import REPORT_NAME, screenshot
-from robobench.results import (
-    RESULTS_NAME,
-    markdown_table,
-    provenance,
-    read_builds,
-    read_results,
-)
-from robobench.store import STORE_NAME, append, latest_runs, measured
-from robobench.tables import load_mapping
-from robobench.toolchain import check_toolchain, shell_exports, tool_environment
+
+# Each command imports what it uses when it runs: `robobench env`, which shells evaluate, and --help start without
+# pandas, matplotlib and the parsers (a second of imports before this).
 
 PARSE_COLUMNS = ["file", "tool", "tool_version", "device", "resource", "native_name", "unit", "used", "available",
                  "percent", "parent", "clock", "fmax_mhz", "constraint_mhz", "met"]
@@ -57,12 +42,17 @@ REPORTS = REPOSITORY / "reports"
 
 
 def command_env(args: argparse.Namespace) -> int:
+    from robobench.toolchain import check_toolchain, shell_exports, tool_environment
+
     check_toolchain()
     print(shell_exports(tool_environment()))
     return 0
 
 
 def command_run(args: argparse.Namespace) -> int:
+    from robobench import matrix, pipeline
+    from robobench.tables import load_mapping
+
     entries = matrix.select(args.core, args.target, args.toolchain, args.family, args.changed_since)
     if args.list:
         print(json.dumps([{"core": e.core_name, "design": e.design, "target": e.target, "flow": e.flow,
@@ -82,13 +72,19 @@ def command_run(args: argparse.Namespace) -> int:
 
 
 def command_plan(args: argparse.Namespace) -> int:
-    planned = plan.nightly_plan(matrix.select(), set(args.vendor_runners.split()), args.limit)
+    from robobench import matrix, plan
+
+    limit = plan.MATRIX_LIMIT if args.limit is None else args.limit
+    planned = plan.nightly_plan(matrix.select(), set(args.vendor_runners.split()), limit)
     for name, jobs in planned.items():  # GITHUB_OUTPUT lines: name=JSON
         print(f"{name}=" + json.dumps([job.as_json() for job in jobs]))
     return 0
 
 
 def command_regress(args: argparse.Namespace) -> int:
+    from robobench import regress
+    from robobench.results import read_builds, read_results
+
     current = read_results(args.results)
     builds = read_builds(args.results)
     if args.update_baseline:
@@ -106,6 +102,9 @@ def command_regress(args: argparse.Namespace) -> int:
 
 
 def command_merge(args: argparse.Namespace) -> int:
+    from robobench import pipeline
+    from robobench.tables import load_mapping
+
     done = pipeline.merge(args.tables, args.reports, args.store, load_mapping(args.columns))
     print(f"merged {len(args.tables)} tables, {len(done.rows)} rows into {args.reports / RESULTS_NAME} "
           f"({len(done.table)} rows in all), {done.stored}, and wrote the goals, tables, plots and report")
@@ -113,6 +112,11 @@ def command_merge(args: argparse.Namespace) -> int:
 
 
 def command_tables(args: argparse.Namespace) -> int:
+    from robobench.publish import write_every_table
+    from robobench.results import read_builds
+    from robobench.store import latest_runs, measured
+    from robobench.tables import load_mapping
+
     if not args.store.exists():
         raise RobobenchError(f"{args.store}: no results store; `robobench run` and `robobench import` write it")
     written = write_every_table(latest_runs(measured(args.store)), args.out, read_builds(args.results),
@@ -122,9 +126,16 @@ def command_tables(args: argparse.Namespace) -> int:
 
 
 def command_report(args: argparse.Namespace) -> int:
+    from robobench.plots import DEFAULT_COMPARE
+    from robobench.publish import publish
+    from robobench.report import screenshot
+    from robobench.results import read_builds, read_results
+    from robobench.store import measured
+    from robobench.tables import load_mapping
+
     results = read_results(args.results)
-    publish(results, args.reports, measured(args.store), read_builds(args.results), tuple(args.compare),
-            load_mapping(args.columns))
+    publish(results, args.reports, measured(args.store), read_builds(args.results),
+            tuple(args.compare or DEFAULT_COMPARE), load_mapping(args.columns))
     page = args.reports / REPORT_NAME
     print(f"wrote {page}")
     if args.screenshot:
@@ -133,6 +144,9 @@ def command_report(args: argparse.Namespace) -> int:
 
 
 def command_goals(args: argparse.Namespace) -> int:
+    from robobench.goals import write_goals
+    from robobench.results import read_results
+
     path, text = write_goals(read_results(args.results), args.reports)
     print(text, end="")
     print(f"wrote {path}")
@@ -140,7 +154,7 @@ def command_goals(args: argparse.Namespace) -> int:
 
 
 def command_sim(args: argparse.Namespace) -> int:
-    from robobench.sim import cli as sim_cli  # numpy-heavy, and only this command needs it
+    from robobench.sim import cli as sim_cli
 
     return sim_cli.run(args)
 
@@ -157,6 +171,12 @@ def _print_lines(lines: list[str]) -> None:
 
 
 def command_parse(args: argparse.Namespace) -> int:
+    import pandas as pd
+
+    from robobench.parsers.detect import parse_paths
+    from robobench.records import RECORD_COLUMNS
+    from robobench.results import markdown_table
+
     result = parse_paths(args.paths, args.device)
     if args.json:
         for record in result.records:
@@ -169,6 +189,11 @@ def command_parse(args: argparse.Namespace) -> int:
 
 
 def command_import(args: argparse.Namespace) -> int:
+    from robobench import imports
+    from robobench.parsers.detect import parse_paths
+    from robobench.results import provenance
+    from robobench.store import append
+
     result = parse_paths(args.paths, args.device)
     _print_lines(result.notes)
     if result.errors:
@@ -236,8 +261,8 @@ def parser() -> argparse.ArgumentParser:
 
     planning = commands.add_parser("plan", help="the nightly's matrix jobs, as GITHUB_OUTPUT lines open=JSON and "
                                                 "vendor=JSON (jobs take whole cores past --limit builds)")
-    planning.add_argument("--limit", type=int, default=plan.MATRIX_LIMIT,
-                          help=f"jobs per matrix at most (default {plan.MATRIX_LIMIT}, GitHub Actions' limit)")
+    planning.add_argument("--limit", type=int,
+                          help="jobs per matrix at most (default: GitHub Actions' limit, plan.MATRIX_LIMIT)")
     planning.add_argument("--vendor-runners", default=os.environ.get("VENDOR_RUNNERS", ""),
                           help="the self-hosted runners' labels, e.g. \"vivado quartus\" (default: $VENDOR_RUNNERS)")
     planning.set_defaults(func=command_plan)
@@ -280,8 +305,9 @@ def parser() -> argparse.ArgumentParser:
     report = commands.add_parser("report", parents=[results, store, reports, columns],
                                  help="the plots and the one-page HTML report of a run")
     report.add_argument("--screenshot", type=Path, metavar="PNG", help="render the page with headless Chromium")
-    report.add_argument("--compare", nargs=2, default=list(DEFAULT_COMPARE), metavar="TOOLCHAIN",
-                        help="the two toolchains of the Fig. 9 plot (yosys+nextpnr, diamond, vivado, quartus)")
+    report.add_argument("--compare", nargs=2, metavar="TOOLCHAIN",
+                        help="the two toolchains of the Fig. 9 plot (yosys+nextpnr, diamond, vivado, quartus; "
+                             "default: yosys+nextpnr and diamond, the paper's)")
     report.set_defaults(func=command_report)
 
     sim = commands.add_parser("sim", help="the app's RTL in a closed loop with a simulated robot and ball",

@@ -27,7 +27,7 @@ from robobench.cores import REPOSITORY
 from robobench.fileio import write_atomically
 from robobench.machine import describe
 from robobench.measure_store import scratch_reports
-from robobench.store import STORE_NAME
+from robobench.names import STORE_NAME
 from robobench.toolchain.environment import DEFAULT_YOSYS_BACKEND, toolchain_identity
 
 OUT = REPOSITORY / "reports" / "parallel_builds.md"

@@ -24,8 +24,9 @@ from pathlib import Path
 from robobench.cores import REPOSITORY
 from robobench.fileio import write_atomically
 from robobench.machine import describe
+from robobench.names import STORE_NAME
 from robobench.schema import RESULTS, read_table
-from robobench.store import STORE_NAME, reuses_path
+from robobench.store import reuses_path
 from robobench.toolchain.environment import DEFAULT_YOSYS_BACKEND, toolchain_identity
 
 OUT = REPOSITORY / "reports" / "store_growth.md"

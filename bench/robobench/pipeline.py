@@ -16,10 +16,10 @@ from robobench.build import BuildOutcome, BuildSpec, load_spec
 from robobench.cache import build_or_reuse, kept_toolchain_identity
 from robobench.lock import holding_the_build_tree
 from robobench.matrix import MatrixEntry
+from robobench.names import RESULTS_NAME
 from robobench.progress import reporter, skipped_line
 from robobench.publish import publish
 from robobench.results import (
-    RESULTS_NAME,
     Skipped,
     build_list,
     merged_build_list,

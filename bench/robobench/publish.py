@@ -16,8 +16,9 @@ from robobench.digest import unless_written
 from robobench.family_table import write_family_table
 from robobench.fileio import write_atomically
 from robobench.goals import write_goals
+from robobench.names import REPORT_NAME
 from robobench.plots import DEFAULT_COMPARE, check_compare, write_plots
-from robobench.report import REPORT_NAME, write_report
+from robobench.report import write_report
 from robobench.results import write_results
 from robobench.schema import RUN, to_csv
 from robobench.store import latest_runs

@@ -20,7 +20,6 @@ from robobench.results import build_summary, provenance_line
 from robobench.schema import cell_text
 from robobench.tables import TEMPLATES
 
-REPORT_NAME = "report.html"
 CHROMIUM = ("chromium", "chromium-browser", "google-chrome", "google-chrome-stable")
 PLOT_TITLES = {"fig9_resources": "Resource use per app (Fig. 9 style)", "fmax": "Fmax per app and clock",
                "families": "Each app on each device family (Table 5)",

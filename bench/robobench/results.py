@@ -24,6 +24,7 @@ from robobench.cores import REPOSITORY
 from robobench.errors import RobobenchError
 from robobench.fileio import write_atomically
 from robobench.flows import toolchain_of
+from robobench.names import BUILDS_NAME, RESULTS_NAME
 from robobench.records import Record
 from robobench.schema import BUILDS, RESULTS, cell_text, empty, read_table, to_csv, typed
 
@@ -31,7 +32,6 @@ BUILD_KEY = ["design", "target", "toolchain"]  # one build: its rows are replace
 COLUMNS = RESULTS.names
 MARKDOWN_COLUMNS = ["design", "target", "device", "tool", "tool_version", "resource", "native_name", "used",
                     "available", "percent", "clock", "fmax_mhz", "constraint_mhz", "met"]
-RESULTS_NAME, BUILDS_NAME = "results.csv", "builds.csv"
 
 
 def git_state(root: Path = REPOSITORY) -> tuple[str | None, bool | None]:

@@ -25,7 +25,6 @@ from robobench.fileio import write_atomically
 from robobench.results import BUILD_KEY, key_strings
 from robobench.schema import RESULTS, REUSES, RUN, cell_text, empty, read_table, to_csv, typed
 
-STORE_NAME = "store.csv"
 MEASURED = [name for name in RESULTS.names if name not in RUN]  # what two runs of one measurement share
 
 
