@@ -50,14 +50,16 @@ def command_env(args: argparse.Namespace) -> int:
 
 
 def command_run(args: argparse.Namespace) -> int:
-    from robobench import matrix, pipeline
-    from robobench.tables import load_mapping
+    from robobench import matrix
 
     entries = matrix.select(args.core, args.target, args.toolchain, args.family, args.changed_since)
     if args.list:
         print(json.dumps([{"core": e.core_name, "design": e.design, "target": e.target, "flow": e.flow,
                            "program": e.program} for e in entries]))
         return 0
+    from robobench import pipeline  # the builds, parsers, tables and plots: not for --list
+    from robobench.tables import load_mapping
+
     if args.changed_since:
         print(f"{len(entries)} builds read files changed since {args.changed_since}")
         if not entries:
