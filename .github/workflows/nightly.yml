@@ -61,7 +61,7 @@ jobs:
           filters=()
           for core in $CORES; do filters+=(--core "$core"); done
           for target in $TARGETS; do filters+=(--target "$target"); done
-          .venv/bin/robobench run "${filters[@]}" --reports out --store out/store.csv
+          .venv/bin/robobench run "${filters[@]}" --reports out --store out/store.csv --results-only
       - uses: actions/upload-artifact@65c4c4a1ddee5b72f698fdd19549f0f0fb45cf08 # v4.6.0
         with:
           name: results-${{ matrix.id }}
@@ -90,7 +90,7 @@ jobs:
           filters=()
           for core in $CORES; do filters+=(--core "$core"); done
           for target in $TARGETS; do filters+=(--target "$target"); done
-          .venv/bin/robobench run "${filters[@]}" --reports out --store out/store.csv
+          .venv/bin/robobench run "${filters[@]}" --reports out --store out/store.csv --results-only
       - uses: actions/upload-artifact@65c4c4a1ddee5b72f698fdd19549f0f0fb45cf08 # v4.6.0
         with:
           name: results-${{ matrix.id }}

@@ -65,7 +65,7 @@ def command_run(args: argparse.Namespace) -> int:
         if not entries:
             return 0
     done = pipeline.run(entries, args.reports, args.store, args.jobs, not args.rebuild, args.json,
-                        load_mapping(args.columns))
+                        load_mapping(args.columns), args.results_only)
     print(f"updated {args.reports / RESULTS_NAME} with {len(done.rows)} rows of {len(done.outcomes)} builds "
           f"({len(done.table)} rows in all) and wrote {len(done.written) - 1} more files under {args.reports}; "
           + done.stored,
@@ -258,6 +258,9 @@ def parser() -> argparse.ArgumentParser:
                      help="only the builds whose files (sources, constraints, .core files) changed since GIT_REF")
     run.add_argument("--list", action="store_true", help="only list the matching builds, as JSON (for CI matrices)")
     run.add_argument("--json", action="store_true", help="report each finished build as a JSON line (for machines)")
+    run.add_argument("--results-only", action="store_true",
+                     help="write the results and the build list, not the goals, tables, plots and report (a CI "
+                          "matrix job's: `robobench merge` of the jobs' tables publishes them)")
     run.add_argument("-j", "--jobs", type=int, default=os.cpu_count() or 1, help="builds in parallel")
     run.set_defaults(func=command_run)
 

@@ -27,6 +27,7 @@ from robobench.results import (
     read_results,
     results_table,
     update,
+    write_results,
 )
 from robobench.schema import RESULTS, empty, typed
 from robobench.store import append
@@ -58,14 +59,15 @@ def existing_results(reports: Path) -> pd.DataFrame:
 
 
 def run(entries: list[MatrixEntry], reports: Path, store: Path, jobs: int, use_cache: bool = True,
-        as_json: bool = False, columns: Mapping | None = None) -> Run:
+        as_json: bool = False, columns: Mapping | None = None, results_only: bool = False) -> Run:
     """Build each entry (a vendor one only where its program is on PATH, else it is skipped and says why), in
-    ``jobs`` threads; update ``reports``' results with the builds' rows, append them to ``store``, publish. One
+    ``jobs`` threads; update ``reports``' results with the builds' rows, append them to ``store``, publish (with
+    ``results_only``, the results and the build list alone: a CI matrix job's, which `merge` publishes). One
     run at a time in a checkout: a second waits for the build tree's lock (robobench.lock)."""
     check_toolchain()
     _check_tables(reports, store)
     with holding_the_build_tree():
-        return _run(entries, reports, store, jobs, use_cache, as_json, columns)
+        return _run(entries, reports, store, jobs, use_cache, as_json, columns, results_only)
 
 
 def _check_tables(reports: Path, store: Path) -> None:
@@ -75,7 +77,7 @@ def _check_tables(reports: Path, store: Path) -> None:
 
 
 def _run(entries: list[MatrixEntry], reports: Path, store: Path, jobs: int, use_cache: bool, as_json: bool,
-         columns: Mapping | None) -> Run:
+         columns: Mapping | None, results_only: bool) -> Run:
     env = tool_environment()
     existing = existing_results(reports)  # read again under the lock: another run may have replaced it
     runnable = [e for e in entries if not e.program or shutil.which(e.program)]
@@ -96,8 +98,9 @@ def _run(entries: list[MatrixEntry], reports: Path, store: Path, jobs: int, use_
     builds = build_list(outcomes, skipped, shared, tools)
     table = update(existing, rows, builds[builds["status"] != "skipped"])
     appended = append(rows, store)  # no rows (every build skipped or failed): the store is read, not written
-    return Run(outcomes, rows, table, publish(table, reports, appended.measured, builds, columns=columns),
-               appended.summary(store))
+    written = list(write_results(table, reports, builds)) if results_only else \
+        publish(table, reports, appended.measured, builds, columns=columns)
+    return Run(outcomes, rows, table, written, appended.summary(store))
 
 
 def longest_first(specs: list[BuildSpec], results: pd.DataFrame) -> list[int]:

@@ -51,7 +51,8 @@ def test_key_follows_the_inputs() -> None:
 
 def run(tmp_path: Path, *extra: str) -> subprocess.Popen:
     command = [sys.executable, "-m", "robobench.cli", "run", "-j", "1", "--reports", str(tmp_path / "reports"),
-               "--store", str(tmp_path / "store.csv"), *[w for c in CORES for w in ("--core", c)], *extra]
+               "--store", str(tmp_path / "store.csv"), "--results-only", *[w for c in CORES for w in ("--core", c)],
+               *extra]  # the store is the point: the tables and plots are another test's
     return subprocess.Popen(command, cwd=REPOSITORY, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
                             start_new_session=True)
 

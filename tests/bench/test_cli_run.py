@@ -82,6 +82,21 @@ def test_a_filtered_run_updates_its_rows_and_keeps_the_others(reports: Path) -> 
     assert summary.startswith("# Build results\n\nThe last run: ") and "Rows from commit" in summary
 
 
+def test_a_results_only_run_writes_the_results_and_the_build_list_alone(tmp_path: Path) -> None:
+    """A CI matrix job's run (--results-only): its results, build list and store, and none of what `merge`
+    publishes from the jobs' tables (goals, tables, plots, report); the results are a whole run's."""
+    reports = tmp_path / "reports"
+    assert main(["run", "--core", "pwm", "--reports", str(reports), "--store", str(tmp_path / "store.csv"),
+                 "--results-only"]) == 0
+    assert sorted(p.name for p in reports.iterdir()) == ["builds.csv", "results.csv", "results.md"]
+    results = read_table(reports / "results.csv", RESULTS)
+    assert set(_key(results)) == {"pwm|synth_ecp5", "pwm|synth_ice40"}
+    assert len(read_table(tmp_path / "store.csv", RESULTS)) == len(results), "a new store holds the run's rows"
+    assert main(["merge", str(reports / "results.csv"), "--reports", str(tmp_path / "merged"),
+                 "--store", str(tmp_path / "merged" / "store.csv")]) == 0
+    assert (tmp_path / "merged" / "goals.md").is_file() and (tmp_path / "merged" / "report.html").is_file()
+
+
 def test_failed_builds_lose_their_rows_and_say_so(reports: Path, monkeypatch, capsys) -> None:
     def fail(spec, env):
         log = reports / f"{spec.target}.log"
@@ -90,7 +105,7 @@ def test_failed_builds_lose_their_rows_and_say_so(reports: Path, monkeypatch, ca
 
     monkeypatch.setattr(cache, "build_and_judge", fail)
     assert main(["run", "--core", "pwm", "--rebuild", "--reports", str(reports),
-                 "--store", str(reports / "store.csv")]) == 1
+                 "--store", str(reports / "store.csv"), "--results-only"]) == 1
     after = read_table(reports / "results.csv", RESULTS)
     assert "pwm" not in set(after["design"]), "no number outlives the build that made it"
     assert len(after) == len(COMMITTED) - (COMMITTED["design"] == "pwm").sum()

@@ -75,7 +75,7 @@ def test_a_design_too_big_is_a_verdict_with_the_largest_frame_that_fits(tmp_path
     (library / "frame_hog.v").write_text(RTL)
     reports = tmp_path / "reports"
     said = robobench("run", "--cores-root", str(tmp_path / "mylib"), "--core", "frame_hog", "--reports",
-                     str(reports), "--store", str(reports / "store.csv"), "--rebuild")
+                     str(reports), "--store", str(reports / "store.csv"), "--rebuild", "--results-only")
     assert said.returncode == 0, said.stdout + said.stderr
     (build,) = read_table(reports / "builds.csv", BUILDS).itertuples(index=False)
     assert build.status == "does not fit", build

@@ -65,7 +65,8 @@ def test_run_skips_a_vendor_target_without_its_tool(capsys, monkeypatch, tmp_pat
     monkeypatch.setattr("robobench.pipeline.shutil.which",
                         lambda program: None if program in vendor_programs().values() else which(program))
     assert main(["run", "--core", "follower_1cam", "--target", "nexys4ddr", "--target", "c10lp",
-                 "--target", "ulx3s_diamond", "--reports", str(tmp_path), "--store", str(tmp_path / "s.csv")]) == 0
+                 "--target", "ulx3s_diamond", "--reports", str(tmp_path), "--store", str(tmp_path / "s.csv"),
+                 "--results-only"]) == 0
     said = capsys.readouterr().out.splitlines()
     assert said[:3] == ["skipped: diamondc not on PATH (follower_1cam for ulx3s_diamond)",
                         "skipped: vivado not on PATH (follower_1cam for nexys4ddr)",
