@@ -94,7 +94,7 @@ def test_the_project_parses_every_report_its_own_builds_leave(tmp_path: Path) ->
     boards = ("synth_ecp5", "synth_ice40", "ulx3s", "alhambra2", "tangnano20k")  # the other boards: test_open_builds
     built = subprocess.run([sys.executable, "-m", "robobench.cli", "run", "--core", "pwm", "--core", "pwm_leds",
                             *(word for board in boards for word in ("--target", board)),
-                            "--reports", str(tmp_path), "--store", str(tmp_path / "store.csv")],
+                            "--reports", str(tmp_path), "--store", str(tmp_path / "store.csv"), "--results-only"],
                            capture_output=True, text=True, cwd=REPOSITORY, timeout=600)
     assert built.returncode == 0, built.stdout + built.stderr
     directories = [REPOSITORY / "build" / name for name in ("fpga-robotics_io_pwm_1.0.0",
