@@ -9,6 +9,7 @@ from __future__ import annotations
 import subprocess
 from collections.abc import Sequence
 from dataclasses import dataclass
+from functools import cache
 from pathlib import Path
 
 from fusesoc.vlnv import Vlnv
@@ -48,6 +49,13 @@ class MatrixEntry:
 
 def matrix() -> list[MatrixEntry]:
     """Every buildable core x target of the libraries, open flows and vendor tools, sorted by core."""
+    return list(_entries())
+
+
+@cache
+def _entries() -> tuple[MatrixEntry, ...]:
+    """matrix(), read once a process as the libraries are (cores.fusesoc_session): a run asks for it three times
+    (its filters, Table 5, the tables' parts), and each read walks every target's options."""
     entries = []
     for core in all_cores():
         for target, data in core.get_data({}).targets.items():
@@ -58,7 +66,7 @@ def matrix() -> list[MatrixEntry]:
             part = flow.part(options)
             entries.append(MatrixEntry(core.name, target, flow.name, data.description or "", part,
                                        flows.family_of_build(part, options)))
-    return entries
+    return tuple(entries)
 
 
 def _check(option: str, wanted: Sequence[str] | None, known: set[str], noun: str) -> None:
