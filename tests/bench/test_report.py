@@ -16,7 +16,8 @@ import pytest
 from robobench.cli import main
 from robobench.cores import REPOSITORY
 from robobench.plots import _unless_drawn, trend_points
-from robobench.report import CHROMIUM
+from robobench.report import CHROMIUM, write_report
+from robobench.results import read_builds, read_results
 from robobench.schema import RESULTS, read_table, to_csv
 
 
@@ -56,9 +57,10 @@ def test_the_page_shows_the_closed_loop(reports: Path) -> None:
     assert section.count("<svg") == len(svgs) and section.count('src="data:image/gif;base64,') == len(gifs)
 
 
-def test_the_page_shows_what_the_gate_finds(tmp_path: Path) -> None:
+def test_the_page_shows_what_the_gate_finds(reports: Path, tmp_path: Path) -> None:
     """The committed run against a baseline where follower_1cam took one DP16KD fewer: the page's gate fails and
-    names the regression (against its own baseline the committed run passes: the test above)."""
+    names the regression (against its own baseline the committed run passes: the test above). The page alone is
+    written again, beside the run's plots and tables: the baseline changes nothing else."""
     shutil.copytree(REPOSITORY / "reports" / "baseline", tmp_path / "baseline")
     accepted = tmp_path / "baseline" / "results.csv"
     table = pd.read_csv(accepted, dtype=str, keep_default_na=False)
@@ -67,8 +69,10 @@ def test_the_page_shows_what_the_gate_finds(tmp_path: Path) -> None:
     assert block.sum() == 1
     table.loc[block, "used"] = str(float(table.loc[block, "used"].iloc[0]) - 1)
     table.to_csv(accepted, index=False)
-    assert main(["report", "--results", str(REPOSITORY / "reports" / "results.csv"), "--reports", str(tmp_path)]) == 0
-    page = (tmp_path / "report.html").read_text()
+    results_csv = REPOSITORY / "reports" / "results.csv"
+    tables = [path.read_text() for path in sorted((reports / "tables").glob("*.html"))]
+    page = write_report(read_results(results_csv), tables, reports / "plots", tmp_path / "baseline",
+                        tmp_path / "report.html", read_builds(results_csv), reports / "sim").read_text()
     assert "Regression gate" in page and "FAIL" in page
     rows = re.findall(r"<tr>(.*?)</tr>", page, re.S)
     assert [r for r in rows if "regression" in r and "follower_1cam" in r and "DP16KD" in r and ">ulx3s<" in r]
