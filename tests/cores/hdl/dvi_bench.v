@@ -2,9 +2,9 @@
 // dvi_bench: the vga core reading real frame buffers (buffered_screen), its picture (4 bits a channel, widened to 8
 // by repeating the nibble) and syncs through the dvi core. The bench makes clk_fast (the 5x clock, FAST_NS a period)
 // itself, a delay loop Verilator runs without a callback into the test at every edge (twice as fast as a cocotb
-// clock); the pixel clock is clk_fast divided by five here, as the PLL's outputs are locked on the board. While `record` is high every
-// clk_fast cycle appends the four lanes' two bits, {lane 3 .. lane 0} with each lane's first bit low, as two hex
-// digits to the dump file, so the test decodes the serial streams themselves. Test-side only.
+// clock); the pixel clock is clk_fast divided by five here, as the PLL's outputs are locked on the board. While
+// `record` is high every clk_fast cycle appends the four lanes' two bits, {lane 3 .. lane 0} with each lane's first
+// bit low, as two hex digits to the dump file, so the test decodes the serial streams themselves. Test-side only.
 `default_nettype none
 `include "frame_address.vh"
 
