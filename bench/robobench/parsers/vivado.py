@@ -88,10 +88,7 @@ def parse_utilization(text: str, path: str) -> list[Record]:
             if name in seen or not used_text.strip():
                 continue
             seen.add(name)
-            available_text = available_text.strip()
-            used = number(used_text, path, 1, f"a count for {name!r}")
-            available = number(available_text, path, 1, f"an available count for {name!r}") if available_text else None
-            records.append(maker.count(name, used, available, parent=parent))
+            records.append(_site_count(maker, path, name, used_text, available_text, parent))
     return records + _sites(path, sections, maker)
 
 
@@ -104,13 +101,19 @@ def _sites(path: str, sections: dict[str, str], maker: RecordMaker) -> list[Reco
         return []
     records = []
     for raw, used_text, available_text in _site_rows(path, title, _rows(sections[title])):
-        name, available = raw.strip(), available_text.strip()
+        name = raw.strip()
         if name in SITE_ROWS:
-            records.append(maker.count(
-                name, number(used_text, path, 1, f"a count for {name!r}"),
-                number(available, path, 1, f"an available count for {name!r}") if available else None,
-                parent=SITE_ROWS[name]))
+            records.append(_site_count(maker, path, name, used_text, available_text, SITE_ROWS[name]))
     return records
+
+
+def _site_count(maker: RecordMaker, path: str, name: str, used_text: str, available_text: str,
+                parent: str | None) -> Record:
+    """A site row's record: its Used, and its Available where the row prints one."""
+    available = available_text.strip()
+    return maker.count(name, number(used_text, path, 1, f"a count for {name!r}"),
+                       number(available, path, 1, f"an available count for {name!r}") if available else None,
+                       parent=parent)
 
 
 def _site_rows(path: str, title: str, rows: list[list[str]]) -> list[tuple[str, str, str]]:
