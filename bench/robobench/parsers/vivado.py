@@ -1,12 +1,14 @@
 # SPDX-License-Identifier: MIT
 """Vivado ``report_utilization`` (synthesized and placed, 2014.4 to 2025.2) and the timing summary's Fmax.
 
-Uses edalize's ``VivadoReporting._parse_utilization_tables`` to cut the report into titled sections: it
-finds every section of the fixtures from 2014.4 to 2025.2, with or without the Prohibited column. Replaces
-the rest: edalize turns each table into a DataFrame and loses the indentation that says "LUT as Logic" is
-part of "Slice LUTs", keeps the "*" of "Slice LUTs*" (synthesis estimates) in the name, and its summary
-reads only LUTs, registers, block RAM and DSPs. Here every row of the resource sections becomes a record
-with its parent; "Bonded IOB" is the I/O count, never "Bonded IOPADs" (the Zynq PS's fixed pads).
+The report is cut into its numbered sections as edalize's ``VivadoReporting`` reads them (a title over a line of
+dashes, then a table boxed by ``+---+`` rules: the header alone, or the header and its rows), by a line scan
+rather than its pyparsing grammar, which took 100 ms a report; it finds every section of the fixtures from 2014.4
+to 2025.2, with or without the Prohibited column. edalize then turns each table into a DataFrame and loses the
+indentation that says "LUT as Logic" is part of "Slice LUTs", keeps the "*" of "Slice LUTs*" (synthesis
+estimates) in the name, and its summary reads only LUTs, registers, block RAM and DSPs. Here every row of the
+resource sections becomes a record with its parent; "Bonded IOB" is the I/O count, never "Bonded IOPADs" (the
+Zynq PS's fixed pads).
 
 From ``report_timing_summary``: the "Clock Summary" gives each clock's period and frequency (generated clocks
 indented under their source) and the "Intra Clock Table" its setup WNS; Fmax = 1000 / (period - WNS) MHz, met
@@ -17,9 +19,6 @@ another check, not a path's).
 from __future__ import annotations
 
 import re
-
-import pyparsing
-from edalize.vivado_reporting import VivadoReporting
 
 from robobench.errors import ParseError
 from robobench.parsers.common import RecordMaker, iso_date, number, report_lines, require_complete
@@ -44,6 +43,34 @@ def _header(lines: list[str]) -> dict[str, str]:
     return fields
 
 
+SECTION_TITLE = re.compile(r"^[\d.]+\s+(?P<title>\S.*?)\s*$")  # "1. Slice Logic", "1.1 Summary of Registers by Type"
+TITLE_RULE = re.compile(r"^-+\s*$")
+TABLE_RULE = re.compile(r"^\+[-+]*\s*$")
+
+
+def _sections(lines: list[str]) -> dict[str, str]:
+    """Each numbered section's title and its table's lines: the title over a line of dashes, blank lines, then
+    the table from its first +---+ rule to its third (header and rows) or to its second where a blank line or the
+    end follows (a header alone). A later section of the same title replaces an earlier one."""
+    sections: dict[str, str] = {}
+    for at, line in enumerate(lines[:-2]):
+        title = SECTION_TITLE.match(line)
+        if title is None or not TITLE_RULE.match(lines[at + 1]):
+            continue
+        start = at + 2
+        while start < len(lines) and not lines[start].strip():
+            start += 1
+        if start == len(lines) or not TABLE_RULE.match(lines[start]):
+            continue
+        end, rules = start + 1, 1
+        while end < len(lines) and lines[end].strip() and rules < 3:
+            rules += bool(TABLE_RULE.match(lines[end]))
+            end += 1
+        if rules >= 2:
+            sections[title.group("title")] = "\n".join(lines[start:end])
+    return sections
+
+
 def _rows(table: str) -> list[list[str]]:
     """The data rows of an ASCII table, cells unstripped (indentation is meaning)."""
     rows = []
@@ -60,10 +87,7 @@ def parse_utilization(text: str, path: str) -> list[Record]:
     if "Device" not in fields:
         raise ParseError(path, 1, "a Vivado report header with '| Device :'", "none")
     version = VERSION.search(fields.get("Tool Version", ""))
-    try:
-        sections = VivadoReporting._parse_utilization_tables("\n".join(lines))
-    except pyparsing.ParseBaseException as error:
-        raise ParseError(path, error.lineno, "Vivado utilization sections", repr(error.line[:40])) from None
+    sections = _sections(lines)
     if LAST_SECTION not in sections:
         raise ParseError(path, len(lines), f"the report's last section, {LAST_SECTION!r}", "end of file")
     date = iso_date(fields["Date"]) if "Date" in fields else None
