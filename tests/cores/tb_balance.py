@@ -41,8 +41,7 @@ async def idle(rx, byte_times: float, glitch: bool = False) -> None:
 
 
 @cocotb.test()
-async def angle_stream_with_damage(dut) -> None:
-    await clock(dut)
+async def angle_stream_with_damage(dut) -> None:  # on angle_rx_bench, which makes its clock
     dut.rx.value = 1
     dut.rst.value = 1
     await ClockCycles(dut.clk, 3)

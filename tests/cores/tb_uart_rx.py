@@ -8,7 +8,6 @@ import random
 
 import cocotb
 from bench_parameters import param, setting
-from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, ReadOnly, RisingEdge, Timer
 from serial_line import send_byte
 
@@ -17,8 +16,7 @@ BIT_NS = 1e9 / BAUD
 
 
 async def start(dut) -> list[tuple[str, int]]:
-    cocotb.start_soon(Clock(dut.clk, 2 * round(1e12 / CLK_HZ / 2), unit="ps").start())  # even, in ps
-    dut.rx.value = 1
+    dut.rx.value = 1  # uart_rx_bench makes the clock
     dut.rst.value = 1
     await ClockCycles(dut.clk, 3)
     dut.rst.value = 0

@@ -4,15 +4,16 @@ against its model at the default widths and at narrow ones that saturate."""
 
 import pytest
 from bench_parameters import SWEEP
-from cocotb_run import run_cocotb
+from cocotb_run import BENCH_HDL, run_cocotb
 
 
 # The second pair checks the divider at another ratio, on a shorter stream (a byte there is 4x the cycles); each damage
 # kind comes up in either. The nightly run (ROBOBENCH_SWEEP=1) plays ten times as many samples.
 @pytest.mark.parametrize(("clk_hz", "baud", "samples"), [(12_000_000, 115_200, 240), (25_000_000, 57_600, 80)])
 def test_angle_rx(clk_hz: int, baud: int, samples: int) -> None:
-    run_cocotb("fpga-robotics:io:angle_rx", "angle_rx", "tb_balance", {"CLK_HZ": clk_hz, "BAUD": baud},
-               settings={"SAMPLES": samples * SWEEP}, testcase="angle_stream_with_damage")
+    run_cocotb("fpga-robotics:io:angle_rx", "angle_rx_bench", "tb_balance", {"CLK_HZ": clk_hz, "BAUD": baud},
+               settings={"SAMPLES": samples * SWEEP}, testcase="angle_stream_with_damage",
+               extra_sources=[BENCH_HDL / "angle_rx_bench.v"])
 
 
 @pytest.mark.parametrize("parameters", [
