@@ -1,17 +1,16 @@
 # SPDX-License-Identifier: MIT
-"""Every vendor target of the apps writes a correct project with `fusesoc run --setup` (no vendor tool needed):
-the part, the top level, every HDL source of the design and the board's constraints are in the project script;
-and `robobench run` on a vendor target without its tool says it skipped it."""
+"""Every vendor target of the apps writes a correct project with `fusesoc run --setup` (no vendor tool needed; the
+command runs in this process): the part, the top level, every HDL source of the design and the board's constraints
+are in the project script; and `robobench run` on a vendor target without its tool says it skipped it."""
 
 from __future__ import annotations
 
 import re
 import shutil
-import subprocess
-import sys
 
 import pytest
 
+from fusesoc_in_process import fusesoc_run
 from robobench.build import load_spec
 from robobench.cli import main
 from robobench.cores import REPOSITORY, get_core, hdl_sources
@@ -36,13 +35,13 @@ def test_every_app_has_every_vendor_board() -> None:
 
 
 @pytest.mark.parametrize("entry", VENDOR, ids=[f"{e.design}-{e.target}" for e in VENDOR])
-def test_setup_writes_the_vendor_project(entry) -> None:
+def test_setup_writes_the_vendor_project(entry, capfd: pytest.CaptureFixture[str]) -> None:
     spec = load_spec(entry.vlnv, entry.target)
     work_root = REPOSITORY / "build" / "setup" / f"{spec.design}_{spec.target}"
-    done = subprocess.run([sys.executable, "-m", "fusesoc.main", "run", "--setup", "--clean", "--target", entry.target,
-                           "--work-root", str(work_root), entry.core_name], cwd=REPOSITORY, capture_output=True,
-                          text=True)
-    assert done.returncode == 0, done.stdout + done.stderr
+    status = fusesoc_run("--setup", "--clean", "--target", entry.target, "--work-root", str(work_root),
+                         entry.core_name)
+    said = capfd.readouterr()
+    assert status == 0, said.out + said.err
     scripts = [p for p in work_root.glob("*.tcl") if not p.stem.endswith(("_run", "_pgm", "_synth", "_netlist"))]
     assert len(scripts) == 1, scripts
     project = scripts[0].read_text()

@@ -1,13 +1,14 @@
 # SPDX-License-Identifier: MIT
-"""Every core's `lint` target: Verilator --lint-only -Wall through fusesoc, warnings are failures."""
+"""Every core's `lint` target: Verilator --lint-only -Wall through fusesoc (its run command, in this process),
+warnings are failures."""
 
 from pathlib import Path
 
 import pytest
 from fusesoc.vlnv import Vlnv
 
-from robobench.build import load_spec, run_build
-from robobench.cores import cores_with_target
+from fusesoc_in_process import fusesoc_run
+from robobench.cores import REPOSITORY, cores_with_target
 from robobench.toolchain import tool_environment
 
 LINTED = cores_with_target("lint")
@@ -18,9 +19,39 @@ def test_every_hdl_core_has_a_lint_target() -> None:
 
 
 @pytest.mark.parametrize("vlnv", LINTED)
-def test_lint_clean(vlnv: str) -> None:
-    outcome = run_build(load_spec(vlnv, "lint", build_root=Path("build") / "lint"), tool_environment())
-    assert outcome.returncode == 0, outcome.log.read_text()[-3000:]
+def test_lint_clean(vlnv: str, capfd: pytest.CaptureFixture[str]) -> None:
+    work_root = REPOSITORY / "build" / "lint" / Vlnv(vlnv).name
+    status = fusesoc_run("--clean", "--target", "lint", "--work-root", str(work_root), vlnv)
+    said = capfd.readouterr()
+    assert status == 0, (said.out + said.err)[-3000:]
+
+
+UNUSED_INPUT = """module unused_input (input wire clk, input wire spare, output reg q);
+    always @(posedge clk) q <= !q;
+endmodule
+"""
+
+
+def test_a_lint_warning_fails_the_lint_target(tmp_path: Path, capfd: pytest.CaptureFixture[str]) -> None:
+    """The check above can fail: pwm's lint target on a module with an input it never reads exits 1, and the
+    output names Verilator's UNUSEDSIGNAL warning."""
+    from fusesoc.config import Config
+    from fusesoc.fusesoc import Fusesoc
+
+    library = tmp_path / "library"
+    library.mkdir()
+    (library / "unused_input.v").write_text(UNUSED_INPUT)
+    core = (REPOSITORY / "cores" / "io" / "pwm" / "pwm.core").read_text()
+    core = core.replace("fpga-robotics:io:pwm:", "me:test:unused_input:").replace("pwm.v", "unused_input.v")
+    (library / "unused_input.core").write_text(core.replace("toplevel: pwm", "toplevel: unused_input")
+                                               .replace("parameters: [WIDTH, PERIOD]", "parameters: []"))
+    (tmp_path / "fusesoc.conf").write_text(f"[library.mine]\nlocation = {library}\nsync-type = local\n")
+    session = Fusesoc(Config(str(tmp_path / "fusesoc.conf")))
+    status = fusesoc_run("--clean", "--target", "lint", "--work-root", str(tmp_path / "lint"), "me:test:unused_input",
+                         session=session)
+    said = capfd.readouterr()
+    assert status == 1, said.out + said.err
+    assert "%Warning-UNUSEDSIGNAL" in said.out + said.err and "spare" in said.out + said.err
 
 
 def test_every_hdl_core_has_synthesis_targets() -> None:
