@@ -20,13 +20,17 @@ from robobench.report import CHROMIUM, write_report
 from robobench.results import read_builds, read_results
 from robobench.schema import RESULTS, read_table, to_csv
 
+COMPARED = ("--compare", "quartus", "diamond")
+
 
 @pytest.fixture(scope="module")
 def reports(tmp_path_factory) -> Path:
     out = tmp_path_factory.mktemp("reports")
     shutil.copytree(REPOSITORY / "reports" / "baseline", out / "baseline")
     shutil.copytree(REPOSITORY / "reports" / "sim", out / "sim")  # `robobench sim`'s committed pictures
-    assert main(["report", "--results", str(REPOSITORY / "reports" / "results.csv"), "--reports", str(out)]) == 0
+    # Fig. 9 of another pair than its default (the open flow and Diamond), which `robobench run` draws in other tests
+    assert main(["report", "--results", str(REPOSITORY / "reports" / "results.csv"), "--reports", str(out),
+                 *COMPARED]) == 0
     return out
 
 
@@ -83,11 +87,11 @@ def test_headless_chromium_renders_it(reports: Path, tmp_path: Path) -> None:
         pytest.skip("skipped: chromium not found (apt-get install chromium)")
     shot = tmp_path / "report.png"
     assert main(["report", "--results", str(REPOSITORY / "reports" / "results.csv"), "--reports", str(reports),
-                 "--screenshot", str(shot)]) == 0
+                 *COMPARED, "--screenshot", str(shot)]) == 0
     assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and shot.stat().st_size > 20_000
 
 
-def test_fig9_compares_any_two_toolchains(tmp_path: Path) -> None:
+def test_fig9_compares_any_two_toolchains(reports: Path, tmp_path: Path) -> None:
     from robobench.plots import fig9_series
 
     results = pd.read_csv(REPOSITORY / "reports" / "results.csv")
@@ -97,8 +101,8 @@ def test_fig9_compares_any_two_toolchains(tmp_path: Path) -> None:
     assert series["paper architecture, yosys+nextpnr"].loc["memory", "follower_1cam"] == 54.81  # 114 of 208
     assert series["published, vivado"].loc["logic", "tracker_3cam"] == 3.88  # Table 3, Nexys4 DDR, Slice LUTs
     assert series["published, yosys+nextpnr"].loc["memory", "follower_1cam"] == 54  # Table 1, RAM16K
-    assert main(["report", "--results", str(REPOSITORY / "reports" / "results.csv"), "--reports", str(tmp_path),
-                 "--compare", "quartus", "diamond"]) == 0
+    drawn = (reports / "plots" / "fig9_resources.svg").read_text()  # the module's report, with --compare
+    assert "published, quartus" in drawn and "published, diamond" in drawn and "yosys+nextpnr" not in drawn
     assert main(["report", "--reports", str(tmp_path), "--compare", "icecube", "diamond"]) == 2
 
 
@@ -109,7 +113,7 @@ def test_the_same_results_render_to_the_same_bytes(reports: Path, tmp_path: Path
     shutil.copytree(REPOSITORY / "reports" / "baseline", tmp_path / "baseline")
     shutil.copytree(REPOSITORY / "reports" / "sim", tmp_path / "sim")
     done = subprocess.run([sys.executable, "-m", "robobench.cli", "report", "--results",
-                           str(REPOSITORY / "reports" / "results.csv"), "--reports", str(tmp_path)],
+                           str(REPOSITORY / "reports" / "results.csv"), "--reports", str(tmp_path), *COMPARED],
                           capture_output=True, text=True, cwd=REPOSITORY, timeout=300)
     assert done.returncode == 0, done.stderr
 
