@@ -14,3 +14,21 @@ def fixture_text():
         assert path.is_file(), f"missing fixture {path}"
         return path.read_text(encoding="utf-8", errors="replace"), str(path)
     return read
+
+
+@pytest.fixture(scope="session")
+def led_demo_build():
+    """The LED demo's ULX3S build, for the tests that read a build rather than test building one: under
+    build/tests/, built once and reused while the pipeline's build key (sources, tools, options) is the same; a
+    worker that finds another building it waits."""
+    from robobench.build import load_spec
+    from robobench.cache import build_or_reuse
+    from robobench.lock import holding
+    from robobench.toolchain import tool_environment
+
+    build_root = REPOSITORY / "build" / "tests"
+    spec = load_spec("fpga-robotics:demo:pwm_leds", "ulx3s", build_root=build_root)
+    with holding(build_root, "test build"):
+        outcome = build_or_reuse(spec, tool_environment())
+    assert outcome.returncode == 0, outcome.log.read_text()[-3000:]
+    return outcome

@@ -4,12 +4,8 @@ included; on a hand-made stat, and on the LED demo's ULX3S build, whose eight LE
 
 from __future__ import annotations
 
-from pathlib import Path
-
-from robobench.build import load_spec, run_build
 from robobench.cores import REPOSITORY
 from robobench.measure_blocks import block_name, instances, synthesize, table, top_module, totals
-from robobench.toolchain import tool_environment
 
 # top holds two A and a plain module C (named without its backslash where it is used); each A holds one B.
 STAT = {"modules": {
@@ -32,10 +28,8 @@ def test_blocks_of_a_hand_made_hierarchy() -> None:
     assert [row.split(" | ")[0] for row in rows[3:]] == ["| A", "| C", "| B"], "most cells first: 10, 5, 4"
 
 
-def test_the_led_demo_has_a_pwm_block_per_led(tmp_path: Path) -> None:
-    spec = load_spec("fpga-robotics:demo:pwm_leds", "ulx3s", build_root=tmp_path)
-    assert run_build(spec, tool_environment()).returncode == 0
-    stat = synthesize(REPOSITORY / spec.work_root)
+def test_the_led_demo_has_a_pwm_block_per_led(led_demo_build) -> None:
+    stat = synthesize(REPOSITORY / led_demo_build.spec.work_root)
     (pwm,) = [name for name in stat["modules"] if block_name(name) == "pwm"]
     assert instances(stat, top_module(stat))[pwm] == 8, "LEDS=8 on the ULX3S target"
     whole = totals(stat)

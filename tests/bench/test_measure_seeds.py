@@ -7,18 +7,14 @@ from pathlib import Path
 
 import pytest
 
-from robobench.build import load_spec, run_build
 from robobench.errors import RobobenchError
 from robobench.measure_seeds import figures, place, place_and_route_command, seeded_arguments
-from robobench.toolchain import tool_environment
 
 
-def test_a_seeded_run_is_the_builds_own_place_and_route(tmp_path: Path) -> None:
+def test_a_seeded_run_is_the_builds_own_place_and_route(led_demo_build, tmp_path: Path) -> None:
     """The seeded run reads the build's netlist and constraints: nextpnr packs the same LUT4 and IO before it
     places (seed-independent), a seed gives the same figures twice, and the figures are named as the build's."""
-    spec = load_spec("fpga-robotics:demo:pwm_leds", "ulx3s", build_root=tmp_path / "build")
-    outcome = run_build(spec, tool_environment())
-    assert outcome.returncode == 0, outcome.log.read_text()[-3000:]
+    spec, outcome = led_demo_build.spec, led_demo_build
     twice = [place(spec, 7, into=tmp_path / f"seeds{n}") for n in (1, 2)]
     assert figures(twice[0]) == figures(twice[1])
 
