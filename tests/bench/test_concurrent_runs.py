@@ -19,8 +19,9 @@ from robobench.store import load
 
 
 def start(reports: Path) -> subprocess.Popen:
-    return subprocess.Popen([sys.executable, "-m", "robobench.cli", "run", "--core", "pwm", "--rebuild", "-j", "1",
-                             "--reports", str(reports), "--store", str(reports / "store.csv"), "--results-only"],
+    return subprocess.Popen([sys.executable, "-m", "robobench.cli", "run", "--core", "pwm", "--target", "synth_ice40",
+                             "--rebuild", "--reports", str(reports), "--store", str(reports / "store.csv"),
+                             "--results-only"],
                             cwd=REPOSITORY, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
