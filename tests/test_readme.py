@@ -112,16 +112,17 @@ def env_exports(_: Path) -> None:
 
 
 def sim_follower(tmp_path: Path) -> None:
-    """The README's line writes the committed reports/sim; this one, a scene into the test's directory (reaching
-    is tests/sim's)."""
-    done = succeeds(f".venv/bin/robobench sim follower_2cam --scenes 1 --out {tmp_path}")
+    """The README's line writes the committed reports/sim; this one, two simulated seconds of a scene into the
+    test's directory (reaching is tests/sim's)."""
+    done = succeeds(f".venv/bin/robobench sim follower_2cam --scenes 1 --time-limit 2 --out {tmp_path}")
     assert re.search(r"^follower_2cam: reached [01] of 1 scenes", done.stdout, re.M), done.stdout
     assert re.search(r"frames/s per loop", done.stdout)
     _files_in(tmp_path, "follower_2cam_still_trajectories.png", "follower_2cam_still_trajectories.svg")
 
 
 def sim_balance(tmp_path: Path) -> None:
-    done = succeeds(f".venv/bin/robobench sim self_balancing --scenes 1 --out {tmp_path}")
+    """Two simulated seconds of a run (staying up for ten is tests/sim's)."""
+    done = succeeds(f".venv/bin/robobench sim self_balancing --scenes 1 --time-limit 2 --out {tmp_path}")
     assert re.search(r"^self_balancing: stayed up [01] of 1 runs", done.stdout, re.M), done.stdout
     _files_in(tmp_path, "self_balancing_tilt.png", "self_balancing_tilt.svg")
 
