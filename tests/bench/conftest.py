@@ -1,7 +1,11 @@
 # SPDX-License-Identifier: MIT
 import pytest
 
+from robobench.build import BuildOutcome, load_spec
+from robobench.cache import build_or_reuse
 from robobench.cores import REPOSITORY
+from robobench.lock import holding
+from robobench.toolchain import tool_environment
 
 FIXTURES = REPOSITORY / "tests" / "fixtures" / "reports"  # real reports, with SOURCES.tsv naming each origin
 
@@ -17,15 +21,10 @@ def fixture_text():
 
 
 @pytest.fixture(scope="session")
-def led_demo_build():
+def led_demo_build() -> BuildOutcome:
     """The LED demo's ULX3S build, for the tests that read a build rather than test building one: under
     build/tests/, built once and reused while the pipeline's build key (sources, tools, options) is the same; a
     worker that finds another building it waits."""
-    from robobench.build import load_spec
-    from robobench.cache import build_or_reuse
-    from robobench.lock import holding
-    from robobench.toolchain import tool_environment
-
     build_root = REPOSITORY / "build" / "tests"
     spec = load_spec("fpga-robotics:demo:pwm_leds", "ulx3s", build_root=build_root)
     with holding(build_root, "test build"):

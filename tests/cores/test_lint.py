@@ -8,6 +8,7 @@ import pytest
 from fusesoc.vlnv import Vlnv
 
 from fusesoc_in_process import fusesoc_run
+from robobench.build import load_spec
 from robobench.cores import REPOSITORY, cores_with_target
 from robobench.toolchain import tool_environment
 
@@ -20,7 +21,7 @@ def test_every_hdl_core_has_a_lint_target() -> None:
 
 @pytest.mark.parametrize("vlnv", LINTED)
 def test_lint_clean(vlnv: str, capfd: pytest.CaptureFixture[str]) -> None:
-    work_root = REPOSITORY / "build" / "lint" / Vlnv(vlnv).name
+    work_root = REPOSITORY / load_spec(vlnv, "lint", build_root=Path("build") / "lint").work_root
     status = fusesoc_run("--clean", "--target", "lint", "--work-root", str(work_root), vlnv)
     said = capfd.readouterr()
     assert status == 0, (said.out + said.err)[-3000:]
