@@ -23,8 +23,8 @@ from pathlib import Path
 import pytest
 
 from loader_start import cannot_start_line
+from repository import REPOSITORY
 from robobench.cli import parser
-from robobench.cores import REPOSITORY
 
 README = REPOSITORY / "README.md"
 DOCUMENTS = [README, REPOSITORY / "docs" / "architecture.md", REPOSITORY / "cores" / "README.md"]
@@ -114,17 +114,17 @@ def env_exports(_: Path) -> None:
 def sim_follower(tmp_path: Path) -> None:
     """The README's line writes the committed reports/sim; this one, two simulated seconds of a scene into the
     test's directory (reaching is tests/sim's)."""
-    done = succeeds(f".venv/bin/robobench sim follower_2cam --scenes 1 --time-limit 2 --out {tmp_path}")
+    done = succeeds(f".venv/bin/robobench sim follower_2cam --scenes 1 --time-limit 2 --reports {tmp_path}")
     assert re.search(r"^follower_2cam: reached [01] of 1 scenes", done.stdout, re.M), done.stdout
     assert re.search(r"frames/s per loop", done.stdout)
-    _files_in(tmp_path, "follower_2cam_still_trajectories.png", "follower_2cam_still_trajectories.svg")
+    _files_in(tmp_path / "sim", "follower_2cam_still_trajectories.png", "follower_2cam_still_trajectories.svg")
 
 
 def sim_balance(tmp_path: Path) -> None:
     """Two simulated seconds of a run (staying up for ten is tests/sim's)."""
-    done = succeeds(f".venv/bin/robobench sim self_balancing --scenes 1 --time-limit 2 --out {tmp_path}")
+    done = succeeds(f".venv/bin/robobench sim self_balancing --scenes 1 --time-limit 2 --reports {tmp_path}")
     assert re.search(r"^self_balancing: stayed up [01] of 1 runs", done.stdout, re.M), done.stdout
-    _files_in(tmp_path, "self_balancing_tilt.png", "self_balancing_tilt.svg")
+    _files_in(tmp_path / "sim", "self_balancing_tilt.png", "self_balancing_tilt.svg")
 
 
 def built(line: str, work: Path, *names: str) -> Callable[[Path], None]:

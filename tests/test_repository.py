@@ -12,7 +12,7 @@ from pathlib import Path
 import pytest
 import yaml
 
-from robobench.cores import REPOSITORY
+from repository import REPOSITORY
 from robobench.plan import Job
 
 WORKFLOWS = sorted((REPOSITORY / ".github" / "workflows").glob("*.yml"))

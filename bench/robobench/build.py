@@ -13,13 +13,14 @@ from pathlib import Path
 
 from fusesoc.vlnv import Vlnv
 
-from robobench import flows
-from robobench.cores import REPOSITORY, get_core, target_flow, target_options, target_parameters
+from robobench import flows, interrupt
+from robobench.cores import get_core, target_flow, target_options, target_parameters
 from robobench.errors import ParseError, RobobenchError
 from robobench.fileio import write_atomically
 from robobench.parsers import nextpnr
 from robobench.parsers.builddir import TOOLS_FILE, VERDICT_FILE, read_build_directory
 from robobench.parsers.detect import parse_file, report_files
+from robobench.project import current
 from robobench.records import Record
 from robobench.toolchain.environment import nextpnr_version
 from robobench.toolchain.launcher import STAGES, STAGES_VARIABLE
@@ -34,9 +35,10 @@ class BuildSpec:
     flow: str  # robobench's flow name (robobench.flows), or edalize's for lint and sim targets
     part: str | None
     family: str | None = None
-    build_root: Path = Path("build")  # relative to the repository: YoWASP tools cannot see /tmp
+    build_root: Path = Path("build")  # relative to the project's root: YoWASP tools cannot see /tmp
     seed: str = "default"  # the placer's --seed, as the target sets it; "default" is the tool's own
     overrides: tuple[tuple[str, int], ...] = ()  # parameters set on fusesoc's command line (a smaller frame)
+    root: Path = field(default_factory=lambda: current().root, repr=False, compare=False)  # fusesoc runs here
 
     @property
     def design(self) -> str:
@@ -51,6 +53,11 @@ class BuildSpec:
         return self.build_root / self.vlnv.sanitized_name / (self.target + tool + "".join(
             f"_{name}{value}" for name, value in self.overrides))
 
+    @property
+    def directory(self) -> Path:
+        """The work root where it is on disk."""
+        return self.root / self.work_root
+
 
 @dataclass
 class BuildOutcome:
@@ -62,13 +69,21 @@ class BuildOutcome:
     bitstream: Path | None = None
     cached: bool = False  # reused from an earlier build with the same inputs (robobench.cache)
     does_not_fit: str | None = None  # a place and route that ran out of a resource: what it needed, a result
+    unfinished: str | None = None  # why a build whose fusesoc said 0 is not a finished one (see unfinished)
 
     @property
     def status(self) -> str:
         """built, reused, failed, or "does not fit" (the part is too small: a result, not a failure)."""
         if self.returncode:
             return "does not fit" if self.does_not_fit else "failed"
+        if self.unfinished:
+            return "failed"
         return "reused" if self.cached else "built"
+
+    @property
+    def reason(self) -> str | None:
+        """Why it gave no numbers: what did not fit, what did not finish, or the exit status."""
+        return self.does_not_fit or self.unfinished or (f"exit {self.returncode}" if self.returncode else None)
 
 
 def load_spec(vlnv: Vlnv | str, target: str, build_root: Path = Path("build")) -> BuildSpec:
@@ -93,10 +108,10 @@ def read_reports(spec: BuildSpec) -> list[Record]:
     """The records of every report the build left; a missing report is simply absent."""
     flow = flows.BY_NAME.get(spec.flow)  # None for lint and sim: no reports to read
     tool = flow.nextpnr if flow else None
-    records = read_build_directory(REPOSITORY / spec.work_root, spec.part, spec.family,
+    records = read_build_directory(spec.directory, spec.part, spec.family,
                                    {tool: nextpnr_version(tool)} if tool else None, tool)
     if flow and flow.reads_vendor_reports:  # the vendor's own reports, by name, through the same parsers as `parse`
-        for path in report_files([REPOSITORY / spec.work_root]):
+        for path in report_files([spec.directory]):
             try:
                 records += parse_file(path)
             except ParseError:
@@ -104,28 +119,63 @@ def read_reports(spec: BuildSpec) -> list[Record]:
     return records
 
 
+def unfinished(spec: BuildSpec) -> str | None:
+    """Why a build whose fusesoc exited 0 is not a finished one, or None: a stage of its flow the launcher did not
+    record (``stages.jsonl``), or one that exited otherwise than 0, or no bitstream where its flow makes one.
+    fusesoc exits 0 when it is interrupted, and a build cut short leaves a directory that looks whole enough."""
+    flow = flows.BY_NAME.get(spec.flow)
+    if flow is None:
+        return None
+    path = spec.directory / STAGES
+    exits: dict[str, int] = {}
+    lines = path.read_text(errors="replace").splitlines() if path.is_file() else []
+    for number, line in enumerate(lines, start=1):
+        try:
+            stage = json.loads(line)
+            exits[str(stage["stage"])] = int(stage["exit"])
+        except (ValueError, KeyError, TypeError):
+            return f"{STAGES} line {number} is not a whole stage record"
+    for stage in flow.stages:
+        if stage not in exits:
+            return f"its {stage} stage did not run"
+        if exits[stage] != 0:
+            return f"its {stage} stage exited {exits[stage]}"
+    if flow.bitstream and not any(spec.directory.glob(f"*{flow.bitstream}")):
+        return f"it left no {flow.bitstream} bitstream"
+    return None
+
+
 def outcome_of(spec: BuildSpec, returncode: int, seconds: float, log: Path, cached: bool = False,
                read: Callable[[BuildSpec], list[Record]] | None = None) -> BuildOutcome:
     """The outcome of a build that ran (or ran before): its records (``read``, read_reports unless given) and
-    bitstream when it succeeded."""
+    bitstream when it succeeded; a build that ran now is checked to have finished (:func:`unfinished`), and a
+    finished build's reports must read and hold figures."""
     outcome = BuildOutcome(spec, returncode, seconds, log, cached=cached)
-    verdict, place_and_route = REPOSITORY / spec.work_root / VERDICT_FILE, REPOSITORY / spec.work_root / "next.log"
+    verdict, place_and_route = spec.directory / VERDICT_FILE, spec.directory / "next.log"
     if returncode != 0 and verdict.is_file():
         outcome.does_not_fit = verdict.read_text().strip()
     elif returncode != 0 and place_and_route.is_file():
         outcome.does_not_fit = nextpnr.does_not_fit(place_and_route.read_text(errors="replace"))
     if returncode == 0:
-        outcome.records = (read or read_reports)(spec)
+        outcome.unfinished = None if cached else unfinished(spec)
+        if outcome.unfinished:
+            return outcome
+        try:
+            outcome.records = (read or read_reports)(spec)
+        except ParseError as error:
+            outcome.unfinished = f"a report does not read: {error}"
+        if not outcome.records and not outcome.unfinished:
+            outcome.unfinished = "its reports hold no figures"
         flow = flows.BY_NAME.get(spec.flow)
         suffix = flow.bitstream if flow else None
-        bitstreams = sorted((REPOSITORY / spec.work_root).glob(f"*{suffix}")) if suffix else []
+        bitstreams = sorted(spec.directory.glob(f"*{suffix}")) if suffix else []
         outcome.bitstream = bitstreams[0] if bitstreams else None
     return outcome
 
 
 def run_build(spec: BuildSpec, env: Mapping[str, str]) -> BuildOutcome:
     """Run ``fusesoc run`` for the spec; its whole output goes to ``<work_root>.log``."""
-    work_root = REPOSITORY / spec.work_root
+    work_root = spec.directory
     log = work_root.with_name(work_root.name + ".log")
     log.parent.mkdir(parents=True, exist_ok=True)
     flow = flows.BY_NAME.get(spec.flow)
@@ -133,13 +183,14 @@ def run_build(spec: BuildSpec, env: Mapping[str, str]) -> BuildOutcome:
     command = [sys.executable, "-m", "fusesoc.main", "run", "--clean", *stages, "--target", spec.target,
                "--work-root", str(spec.work_root), str(spec.vlnv),
                *(f"--{name}={value}" for name, value in spec.overrides)]
-    start = time.monotonic()
-    with log.open("w") as stream:
-        returncode = subprocess.call(command, env={**env, STAGES_VARIABLE: str(work_root / STAGES)}, stdout=stream,
-                                     stderr=subprocess.STDOUT, cwd=REPOSITORY)
     tool = flow.nextpnr if flow else None
+    version = nextpnr_version(tool) if tool else None  # asked before: a stop during it is seen by the call below
+    start = time.monotonic()
+    with log.open("w") as stream:  # a stop ends fusesoc and its tools, and raises interrupt.Stopped here
+        returncode = interrupt.call(command, env={**env, STAGES_VARIABLE: str(work_root / STAGES)}, stdout=stream,
+                                    stderr=subprocess.STDOUT, cwd=spec.root)
     if returncode == 0 and tool:  # so an import of this directory names the tools as this run does
-        write_atomically(work_root / TOOLS_FILE, json.dumps({tool: nextpnr_version(tool)}, indent=1) + "\n")
+        write_atomically(work_root / TOOLS_FILE, json.dumps({tool: version}, indent=1) + "\n")
     return outcome_of(spec, returncode, time.monotonic() - start, log)
 
 
@@ -148,7 +199,7 @@ FRAME_SIZES = {2: "320x240", 4: "160x120", 8: "80x60"}  # SCALE, the apps' frame
 
 def keep_verdict(outcome: BuildOutcome) -> None:
     """A build's does-not-fit verdict, kept in its directory, where outcome_of and the build-tree reader find it."""
-    write_atomically(REPOSITORY / outcome.spec.work_root / VERDICT_FILE, f"{outcome.does_not_fit}\n")
+    write_atomically(outcome.spec.directory / VERDICT_FILE, f"{outcome.does_not_fit}\n")
 
 
 def largest_frame_that_fits(spec: BuildSpec, env: Mapping[str, str]) -> str | None:

@@ -1,20 +1,7 @@
 # SPDX-License-Identifier: MIT
-"""robobench: the project's one command.
-
-    robobench env             print the shell exports that let plain `fusesoc run` use the PyPI tools
-    robobench run             build the open-flow targets of the .core files (all, or those the filters keep),
-                              update reports/results.{csv,md} with them, add them to the store, and write the
-                              goals, the paper's tables, the plots and the report
-    robobench parse PATH...   read tool reports (any vendor) into records: a table, or --json lines
-    robobench import PATH...  add reports from another machine to the store under a design and toolchain name
-    robobench goals           the apps' quality goals against reports/results.csv, written to reports/goals.md
-    robobench regress         compare reports/results.csv with reports/baseline/: exit 1 on any regression
-    robobench merge CSV...    join results tables of separate runs (CI matrix jobs) into reports/results.*
-    robobench tables          the paper's Tables 1 to 4 from the store (Markdown, HTML, LaTeX, CSV)
-    robobench report          plots and the one-page HTML report of reports/results.csv; --screenshot PNG
-    robobench program APP     build the app for a board target and write it to the board with openFPGALoader
-    robobench sim APP         the app's RTL in a closed loop with a simulated robot after a ball: seeded scenes,
-                              whether and when it reached the ball, frames per second, the trajectory plot
+"""robobench: build a FuseSoC project's cores on every board and toolchain, read every tool's reports into one
+tidy table, gate it against a baseline, and publish its tables, plots and report page. Each subcommand's --help
+says what it reads and writes; every command acts on one project (robobench.project) and its reports directory.
 """
 
 from __future__ import annotations
@@ -28,20 +15,21 @@ from collections.abc import Callable, Sequence
 from importlib import metadata
 from pathlib import Path
 
-from robobench.cores import REPOSITORY
+from robobench import interrupt
+from robobench import project as projects
 from robobench.errors import RobobenchError
-from robobench.names import REPORT_NAME, RESULTS_NAME, STORE_NAME
+from robobench.names import REPORT_NAME
 from robobench.parsers.common import ReportNote
+from robobench.project import Project, shown
 
 # Each command imports what it uses when it runs: `robobench env`, which shells evaluate, and --help start without
 # pandas, matplotlib and the parsers (a second of imports before this).
 
 PARSE_COLUMNS = ["file", "tool", "tool_version", "device", "resource", "native_name", "unit", "used", "available",
                  "percent", "parent", "clock", "fmax_mhz", "constraint_mhz", "met"]
-REPORTS = REPOSITORY / "reports"
 
 
-def command_env(args: argparse.Namespace) -> int:
+def command_env(args: argparse.Namespace, project: Project | None) -> int:
     from robobench.toolchain import check_toolchain, shell_exports, tool_environment
 
     check_toolchain()
@@ -49,9 +37,16 @@ def command_env(args: argparse.Namespace) -> int:
     return 0
 
 
-def command_run(args: argparse.Namespace) -> int:
+def command_run(args: argparse.Namespace, project: Project) -> int:
     from robobench import matrix
 
+    if args.list:
+        given = [option for option, value in (("--rebuild", args.rebuild), ("--json", args.json),
+                                              ("--results-only", args.results_only), ("--columns", args.columns),
+                                              ("--reports", args.reports), ("--store", args.store)) if value]
+        if given:
+            raise RobobenchError(f"--list only lists the builds; it builds nothing, so {', '.join(given)} would do "
+                                 "nothing")
     entries = matrix.select(args.core, args.target, args.toolchain, args.family, args.changed_since)
     if args.list:
         print(json.dumps([{"core": e.core_name, "design": e.design, "target": e.target, "flow": e.flow,
@@ -64,16 +59,18 @@ def command_run(args: argparse.Namespace) -> int:
         print(f"{len(entries)} builds read files changed since {args.changed_since}")
         if not entries:
             return 0
-    done = pipeline.run(entries, args.reports, args.store, args.jobs, not args.rebuild, args.json,
-                        load_mapping(args.columns), args.results_only)
-    print(f"updated {args.reports / RESULTS_NAME} with {len(done.rows)} rows of {len(done.outcomes)} builds "
-          f"({len(done.table)} rows in all) and wrote {len(done.written) - 1} more files under {args.reports}; "
+    store = args.store or project.store
+    done = pipeline.run(entries, project, store, args.jobs, not args.rebuild, args.json, load_mapping(args.columns),
+                        args.results_only)
+    print(f"updated {shown(project.results)} with {len(done.rows)} rows of {len(done.outcomes)} builds "
+          f"({len(done.table)} rows in all) and wrote {len(done.written) - 1} more files under "
+          f"{shown(project.reports)}; "
           + done.stored,
           file=sys.stderr if args.json else sys.stdout)  # with --json, stdout is JSON lines only
     return 1 if done.failed else 0
 
 
-def command_plan(args: argparse.Namespace) -> int:
+def command_plan(args: argparse.Namespace, project: Project) -> int:
     from robobench import matrix, plan
 
     limit = plan.MATRIX_LIMIT if args.limit is None else args.limit
@@ -83,51 +80,59 @@ def command_plan(args: argparse.Namespace) -> int:
     return 0
 
 
-def command_regress(args: argparse.Namespace) -> int:
+def command_regress(args: argparse.Namespace, project: Project) -> int:
     from robobench import regress
-    from robobench.results import read_builds, read_results
+    from robobench.results import read_builds, read_results, this_run
 
-    current = read_results(args.results)
-    builds = read_builds(args.results)
+    results = args.results or project.results
+    current = read_results(results)
+    ran = this_run(read_builds(results))
+    baseline = args.baseline or project.baseline
     if args.update_baseline:
-        path, accepted = regress.accept(current, args.baseline, builds)
-        ran = len(builds) if builds is not None else "every"
-        print(f"baseline updated: {path} (the rows of {ran} builds of this run, {len(accepted)} rows in all)")
+        path, accepted = regress.accept(current, baseline, args.baseline or project.accepted_baseline, ran)
+        print(f"baseline updated: {path} (the rows of {len(ran) if ran is not None else 'every'} builds of this "
+              f"run, {len(accepted)} rows in all)")
         return 0
-    verdict = regress.evaluate(current, args.baseline, builds)
+    if args.summary and not args.summary.parent.is_dir():
+        raise RobobenchError(f"--summary {args.summary}: no directory {args.summary.parent} to write it in")
+    verdict = regress.evaluate(current, baseline, ran, project.relative(baseline / regress.BASELINE_NAME))
     report = verdict.markdown()
     print(report, end="")
     if args.summary:
-        with args.summary.open("a") as summary:  # GitHub's job summary is appended to, by design
-            summary.write(report)
+        try:
+            with args.summary.open("a") as summary:  # GitHub's job summary is appended to, by design
+                summary.write(report)
+        except OSError as error:
+            raise RobobenchError(f"--summary {args.summary}: cannot append the report: {error.strerror}") from None
     return 1 if verdict.failed else 0
 
 
-def command_merge(args: argparse.Namespace) -> int:
+def command_merge(args: argparse.Namespace, project: Project) -> int:
     from robobench import pipeline
     from robobench.tables import load_mapping
 
-    done = pipeline.merge(args.tables, args.reports, args.store, load_mapping(args.columns))
-    print(f"merged {len(args.tables)} tables, {len(done.rows)} rows into {args.reports / RESULTS_NAME} "
+    done = pipeline.merge(args.tables, project, args.store or project.store, load_mapping(args.columns))
+    print(f"merged {len(args.tables)} tables, {len(done.rows)} rows into {shown(project.results)} "
           f"({len(done.table)} rows in all), {done.stored}, and wrote the goals, tables, plots and report")
     return 0
 
 
-def command_tables(args: argparse.Namespace) -> int:
+def command_tables(args: argparse.Namespace, project: Project) -> int:
     from robobench.publish import write_every_table
     from robobench.results import read_builds
     from robobench.store import latest_runs, measured
     from robobench.tables import load_mapping
 
-    if not args.store.exists():
-        raise RobobenchError(f"{args.store}: no results store; `robobench run` and `robobench import` write it")
-    written = write_every_table(latest_runs(measured(args.store)), args.out, read_builds(args.results),
-                                load_mapping(args.columns))
-    print(f"wrote {len(written)} files to {args.out}")
+    store = args.store or project.store
+    if not store.exists():
+        raise RobobenchError(f"{store}: no results store; `robobench run` and `robobench import` write it")
+    written = write_every_table(latest_runs(measured(store)), project.reports / "tables",
+                                read_builds(args.results or project.results), load_mapping(args.columns))
+    print(f"wrote {len(written)} files to {shown(project.reports / 'tables')}")
     return 0
 
 
-def command_report(args: argparse.Namespace) -> int:
+def command_report(args: argparse.Namespace, project: Project) -> int:
     from robobench.plots import DEFAULT_COMPARE
     from robobench.publish import publish
     from robobench.report import screenshot
@@ -135,33 +140,35 @@ def command_report(args: argparse.Namespace) -> int:
     from robobench.store import measured
     from robobench.tables import load_mapping
 
-    results = read_results(args.results)
-    publish(results, args.reports, measured(args.store), read_builds(args.results),
+    results = args.results or project.results
+    table = read_results(results)
+    publish(table, project, measured(args.store or project.store), read_builds(results),
             tuple(args.compare or DEFAULT_COMPARE), load_mapping(args.columns))
-    page = args.reports / REPORT_NAME
-    print(f"wrote {page}")
+    page = project.reports / REPORT_NAME
+    print(f"wrote {shown(page)}")
     if args.screenshot:
         print(screenshot(page, args.screenshot))
     return 0
 
 
-def command_goals(args: argparse.Namespace) -> int:
+def command_goals(args: argparse.Namespace, project: Project) -> int:
     from robobench.goals import write_goals
     from robobench.results import read_results
 
-    path, text = write_goals(read_results(args.results), args.reports)
+    path, text = write_goals(read_results(args.results or project.results), project.reports)
     print(text, end="")
-    print(f"wrote {path}")
+    print(f"wrote {shown(path)}")
     return 0
 
 
-def command_sim(args: argparse.Namespace) -> int:
+def command_sim(args: argparse.Namespace, project: Project) -> int:
     from robobench.sim import cli as sim_cli
 
+    args.out = (args.reports or project.build) / "sim"
     return sim_cli.run(args)
 
 
-def command_program(args: argparse.Namespace) -> int:
+def command_program(args: argparse.Namespace, project: Project) -> int:
     from robobench.program import program
 
     return program(args.app, args.target, flash=args.flash, bitstream=args.bitstream, dry_run=args.dry_run)
@@ -172,7 +179,7 @@ def _print_lines(lines: list[str]) -> None:
         print(line, file=sys.stderr)
 
 
-def command_parse(args: argparse.Namespace) -> int:
+def command_parse(args: argparse.Namespace, project: Project | None) -> int:
     import pandas as pd
 
     from robobench.parsers.detect import parse_paths
@@ -190,7 +197,7 @@ def command_parse(args: argparse.Namespace) -> int:
     return 2 if result.errors else 0
 
 
-def command_import(args: argparse.Namespace) -> int:
+def command_import(args: argparse.Namespace, project: Project) -> int:
     from robobench import imports
     from robobench.parsers.detect import parse_paths
     from robobench.results import provenance
@@ -204,36 +211,67 @@ def command_import(args: argparse.Namespace) -> int:
     plan = imports.plan(result.records, args.design, args.toolchain, args.target)
     _print_lines(plan.notes)
     rows = plan.rows(provenance())
-    appended = append(rows, args.store)
+    store = args.store or project.store
+    appended = append(rows, store)
     print(f"imported {len(rows)} records of {plan.design} ({plan.toolchain}, target {plan.target or 'none'}): "
-          f"{appended.summary(args.store)}, {len(appended.measured)} measured rows in all. {plan.where}")
+          f"{appended.summary(store)}, {len(appended.measured)} measured rows in all. {plan.where}")
     return 0
 
 
-def parser() -> argparse.ArgumentParser:
-    top = argparse.ArgumentParser(prog="robobench", description=__doc__,
-                                  formatter_class=argparse.RawDescriptionHelpFormatter)
-    top.add_argument("--version", action="version", version=f"robobench {metadata.version('fpga-robotics')}")
-    commands = top.add_subparsers(dest="command", required=True)
+class Parser(argparse.ArgumentParser):
+    """argparse, whose usage errors are one line (`robobench run: -j 0: ...`), exit status 2."""
 
-    # Options several commands share, declared once.
-    reports = argparse.ArgumentParser(add_help=False)
-    reports.add_argument("--reports", type=Path, default=REPORTS,
-                         help="the reports directory: results.csv/md, goals, tables/, plots/, report.html "
-                              "(default: the project's reports/)")
-    store = argparse.ArgumentParser(add_help=False)
-    store.add_argument("--store", type=Path, default=REPORTS / STORE_NAME, help="the results store")
-    results = argparse.ArgumentParser(add_help=False)
-    results.add_argument("--results", type=Path, default=REPORTS / RESULTS_NAME, help="a results table")
-    columns = argparse.ArgumentParser(add_help=False)
+    def error(self, message: str):  # type: ignore[override]
+        self.exit(2, f"{self.prog}: {message} (see {self.prog} --help)\n")
+
+
+def _number(kind: type, least: float, what: str) -> Callable[[str], float]:
+    def convert(text: str):
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected {what}, found {text!r}") from None
+        if not value >= least or value in (float("inf"), float("-inf")):
+            raise argparse.ArgumentTypeError(f"expected {what}, found {text}")
+        return value
+    convert.__name__ = what  # argparse names the type in its message
+    return convert
+
+
+POSITIVE_INT = _number(int, 1, "a whole number of at least 1")
+POSITIVE = _number(float, 1e-9, "a number above 0")
+NATURAL = _number(int, 0, "a whole number of at least 0")
+
+
+def parser() -> argparse.ArgumentParser:
+    top = Parser(prog="robobench", description=__doc__.split("\n\n")[0].replace("\n", " "))
+    top.add_argument("--version", action="version", version=f"robobench {metadata.version('fpga-robotics')}")
+    top.add_argument("--project", type=Path, metavar="DIR",
+                     help="the FuseSoC project to act on (default: the nearest directory upward from here that holds "
+                          "a fusesoc.conf; a DIR without one is its own core library)")
+    commands = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+    # Options several commands share, declared once. Where a command reads and writes is the project's and its
+    # reports directory's (robobench.project): every default below is a file of the --reports directory.
+    reports = Parser(add_help=False)
+    reports.add_argument("--reports", type=Path, metavar="DIR",
+                         help="the reports directory it reads and writes: results.csv and .md, builds.csv, goals.md, "
+                              "tables/, plots/, report.html, store.csv, baseline/ (default: the project's reports/)")
+    store = Parser(add_help=False)
+    store.add_argument("--store", type=Path, metavar="CSV",
+                       help="the results store (default: store.csv of the reports directory)")
+    results = Parser(add_help=False)
+    results.add_argument("--results", type=Path, metavar="CSV",
+                         help="the results table to read (default: results.csv of the reports directory)")
+    columns = Parser(add_help=False)
     columns.add_argument("--columns", type=Path, metavar="TOML",
                          help="your designs on the paper tables' columns: [[column]] table, app, configuration "
                               "(paper or library), design, target (README: your own designs)")
-    libraries = argparse.ArgumentParser(add_help=False)
+    libraries = Parser(add_help=False)
     libraries.add_argument("--cores-root", type=Path, action="append", metavar="DIR",
                            help="a library of your own .core files beside the project's (repeatable; the "
                                 "FUSESOC_CORES variable works too)")
-    reading = argparse.ArgumentParser(add_help=False)
+    reading = Parser(add_help=False)
     reading.add_argument("paths", nargs="+", type=Path, metavar="FILE_OR_DIR")
     reading.add_argument("--device", help="the part, for reports that do not name it (yosys, nextpnr, icetime); "
                                           "never applied to a report of another family")
@@ -243,10 +281,12 @@ def parser() -> argparse.ArgumentParser:
     run = commands.add_parser("run", parents=[reports, store, columns, libraries],
                               help="build the open-flow designs and update the results table with them",
                               description="Build what the filters keep (every build without a filter) and update "
-                                          "the --reports directory's results.csv: the rows of the builds this run "
-                                          "ran replace theirs, the others are kept. Then write the goals, tables, "
-                                          "plots and report from it; with the default --reports, cores/README.md "
-                                          "and the README's goals table too.")
+                                          "the reports directory: in results.csv and builds.csv the rows of the "
+                                          "builds this run ran replace theirs and the others are kept; their rows "
+                                          "are added to the store; then the goals, tables, plots and report are "
+                                          "written from the whole table. With the project's own reports/, the "
+                                          "cores' table cores/README.md too (where the project keeps one); with "
+                                          "--reports DIR nothing outside DIR and the build tree changes.")
     run.add_argument("--core", action="append",
                      help="only this core (VLNV without version, or its last part: color_detect); repeatable")
     run.add_argument("--target", action="append", help="only this target; repeatable")
@@ -261,12 +301,13 @@ def parser() -> argparse.ArgumentParser:
     run.add_argument("--results-only", action="store_true",
                      help="write the results and the build list, not the goals, tables, plots and report (a CI "
                           "matrix job's: `robobench merge` of the jobs' tables publishes them)")
-    run.add_argument("-j", "--jobs", type=int, default=os.cpu_count() or 1, help="builds in parallel")
+    run.add_argument("-j", "--jobs", type=POSITIVE_INT, default=os.cpu_count() or 1,
+                     help="builds in parallel (default: the machine's cores)")
     run.set_defaults(func=command_run)
 
     planning = commands.add_parser("plan", help="the nightly's matrix jobs, as GITHUB_OUTPUT lines open=JSON and "
                                                 "vendor=JSON (jobs take whole cores past --limit builds)")
-    planning.add_argument("--limit", type=int,
+    planning.add_argument("--limit", type=POSITIVE_INT,
                           help="jobs per matrix at most (default: GitHub Actions' limit, plan.MATRIX_LIMIT)")
     planning.add_argument("--vendor-runners", default=os.environ.get("VENDOR_RUNNERS", ""),
                           help="the self-hosted runners' labels, e.g. \"vivado quartus\" (default: $VENDOR_RUNNERS)")
@@ -276,7 +317,7 @@ def parser() -> argparse.ArgumentParser:
     parse.add_argument("--json", action="store_true", help="one JSON object per record and line")
     parse.set_defaults(func=command_parse)
 
-    importing = commands.add_parser("import", parents=[reading, store, libraries],
+    importing = commands.add_parser("import", parents=[reading, reports, store, libraries],
                                     help="add reports from another machine to the results store")
     importing.add_argument("--design", required=True, help="the design the reports are of, e.g. follower_1cam")
     importing.add_argument("--toolchain", help="diamond, vivado, quartus, ... (default: the reports' own tool)")
@@ -285,16 +326,19 @@ def parser() -> argparse.ArgumentParser:
     importing.set_defaults(func=command_import)
 
     goals = commands.add_parser("goals", parents=[results, reports],
-                                help="the apps' quality goals, measured, beside the published numbers")
+                                help="the apps' quality goals, measured, beside the published numbers (goals.md)")
     goals.set_defaults(func=command_goals)
 
-    gate = commands.add_parser("regress", parents=[results],
+    gate = commands.add_parser("regress", parents=[results, reports],
                                help="compare a run with the committed baseline; exit 1 on a regression")
-    gate.add_argument("--baseline", type=Path, default=REPORTS / "baseline",
-                      help="directory with results.csv and rules.toml")
+    gate.add_argument("--baseline", type=Path, metavar="DIR",
+                      help="directory with results.csv and rules.toml (default: baseline/ of the reports directory; "
+                           "of a --reports DIR that has none, the project's reports/baseline/, read only)")
     gate.add_argument("--update-baseline", action="store_true",
-                      help="accept the run: its builds' rows replace theirs in the baseline")
-    gate.add_argument("--summary", type=Path, help="also append the Markdown report here ($GITHUB_STEP_SUMMARY)")
+                      help="accept the run: its builds' rows replace theirs in the baseline (written to baseline/ of "
+                           "the reports directory, or --baseline)")
+    gate.add_argument("--summary", type=Path, metavar="MD",
+                      help="also append the Markdown report here ($GITHUB_STEP_SUMMARY)")
     gate.set_defaults(func=command_regress)
 
     merge = commands.add_parser("merge", parents=[reports, store, columns],
@@ -302,13 +346,13 @@ def parser() -> argparse.ArgumentParser:
     merge.add_argument("tables", nargs="+", type=Path, metavar="RESULTS_CSV")
     merge.set_defaults(func=command_merge)
 
-    tables = commands.add_parser("tables", parents=[store, results, columns],
-                                 help="the paper's Tables 1 to 4 beside the published numbers")
-    tables.add_argument("--out", type=Path, default=REPORTS / "tables", help="where they go")
+    tables = commands.add_parser("tables", parents=[reports, store, results, columns],
+                                 help="the paper's Tables 1 to 5 beside the published numbers, under tables/ of the "
+                                      "reports directory (Markdown, HTML, LaTeX, CSV)")
     tables.set_defaults(func=command_tables)
 
     report = commands.add_parser("report", parents=[results, store, reports, columns],
-                                 help="the plots and the one-page HTML report of a run")
+                                 help="the plots and the one-page HTML report of a run, in the reports directory")
     report.add_argument("--screenshot", type=Path, metavar="PNG", help="render the page with headless Chromium")
     report.add_argument("--compare", nargs=2, metavar="TOOLCHAIN",
                         help="the two toolchains of the Fig. 9 plot (yosys+nextpnr, diamond, vivado, quartus; "
@@ -319,17 +363,17 @@ def parser() -> argparse.ArgumentParser:
                               description="Run seeded scenes: the app's top level under Verilator sees camera "
                                           "frames rendered from a simulated world and drives a simulated GoPiGo3 "
                                           "with its SPI messages. Prints each scene and a summary, and writes the "
-                                          "top-view trajectory plot (PNG and SVG) under --out.")
+                                          "top-view trajectory plot (PNG and SVG) under sim/ of --reports.")
     sim.add_argument("app", metavar="APP", help="follower_1cam, follower_2cam, tracker_3cam or self_balancing")
-    sim.add_argument("--scenes", type=int, default=20, help="how many scenes (default 20)")
-    sim.add_argument("--seed", type=int, default=0, help="the scenes' seed (default 0)")
+    sim.add_argument("--scenes", type=POSITIVE_INT, default=20, help="how many scenes (default 20)")
+    sim.add_argument("--seed", type=NATURAL, default=0, help="the scenes' seed (default 0)")
     sim.add_argument("--kind", default="still", help="still, line, random or behind (default still)")
     sim.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                      help="a Verilog parameter of follower, e.g. K_STEER=40 (repeatable)")
-    sim.add_argument("--time-limit", type=float, metavar="S",
+    sim.add_argument("--time-limit", type=POSITIVE, metavar="S",
                      help="stop a scene not reached after S simulated seconds (default 15; self_balancing: a 10 s "
                           "run)")
-    sim.add_argument("--lighting", type=float, metavar="SCALE",
+    sim.add_argument("--lighting", type=POSITIVE, metavar="SCALE",
                      help="the scenes' lighting, a factor on every colour the cameras see (default: drawn per "
                           "scene, 0.85 to 1.1)")
     sim.add_argument("--world", action="append", default=[], metavar="NAME=VALUE",
@@ -339,19 +383,22 @@ def parser() -> argparse.ArgumentParser:
     sim.add_argument("--sweep", action="append", default=[], metavar="NAME=V1,V2,...",
                      help="run the scenes at every point of a grid of one or two Verilog parameters (e.g. "
                           "--sweep K_MAGN=50,100,150 --sweep K_STEER=15,25,40): success rate and median time to "
-                          "reach per point, as a CSV and a heat map under --out")
+                          "reach per point, as a CSV and a heat map under sim/")
     sim.add_argument("--json", action="store_true", help="each scene and the summary as a JSON line")
-    sim.add_argument("--out", type=Path, default=REPORTS / "sim", help="where the plots go (default reports/sim)")
+    sim.add_argument("--reports", type=Path, metavar="DIR",
+                     help="write the plots to DIR/sim/ (default: the build tree's sim/, not committed; `--reports "
+                          "reports` writes the project's reports/sim/, which the report page shows)")
     sim.add_argument("--video", type=Path, metavar="GIF",
                      help="also write an animation of the first scene: the top view beside the camera pictures")
-    sim.add_argument("-j", "--jobs", type=int, default=os.cpu_count() or 1, help="scenes in parallel")
+    sim.add_argument("-j", "--jobs", type=POSITIVE_INT, default=os.cpu_count() or 1,
+                     help="scenes in parallel (default: the machine's cores)")
     sim.set_defaults(func=command_sim)
 
     board = commands.add_parser("program", help="build an app for a board and program the board (openFPGALoader)",
                                 description="Build APP's board target (fusesoc run --build, into fusesoc's own work "
                                             "root) and write the bitstream with openFPGALoader: to the FPGA's SRAM "
-                                            "by default, to the flash with --flash. Boards: ulx3s, alhambra2 (its "
-                                            "cable reaches only the flash), tangnano20k.")
+                                            "by default, to the flash with --flash. Boards: "
+                                            + ", ".join(_boards()) + ".")
     board.add_argument("app", help="follower_1cam, follower_2cam, tracker_3cam, self_balancing, pwm_leds")
     board.add_argument("--target", required=True, help="a board target of the app: ulx3s, alhambra2, tangnano20k, ...")
     board.add_argument("--flash", action="store_true", help="write the configuration flash (kept over power-off)")
@@ -359,6 +406,13 @@ def parser() -> argparse.ArgumentParser:
     board.add_argument("--dry-run", action="store_true", help="print the openFPGALoader command line only")
     board.set_defaults(func=command_program)
     return top
+
+
+def _boards() -> list[str]:
+    from robobench.program import BOARDS
+
+    return [f"{name} ({board.name}{'' if board.has_sram else ': its cable reaches only the flash'})"
+            for name, board in BOARDS.items()]
 
 
 def use_libraries(roots: Sequence[Path] | None) -> None:
@@ -387,30 +441,51 @@ def _report_note_printer(seen: set[str]) -> Callable[..., None]:
     return show
 
 
-# Commands that act on the checkout robobench is installed from (its cores, build/ and reports/); parse and env
-# read what they are given.
-ON_THE_CHECKOUT = {"run", "import", "goals", "regress", "merge", "tables", "report", "sim", "program"}
+# Commands that only read what they are given, in or out of a project.
+OUTSIDE_A_PROJECT = {"env", "parse"}
 
 
-def say_which_checkout(command: str, here: Path) -> None:
-    """One line when the command runs outside the checkout it acts on: its paths come from where robobench is
-    installed, not from the current directory."""
-    if command in ON_THE_CHECKOUT and not here.resolve().is_relative_to(REPOSITORY):
-        print(f"robobench: acting on the checkout {REPOSITORY} (where it is installed from), not on {here}",
-              file=sys.stderr)
+def _project(args: argparse.Namespace) -> Project | None:
+    """The project the command acts on, with the reports directory it was given; None for a command that needs
+    none, run outside one."""
+    try:
+        found = projects.find(project=args.project, reports=getattr(args, "reports", None))
+    except RobobenchError:
+        if args.command in OUTSIDE_A_PROJECT and args.project is None:
+            return None
+        raise
+    if found.own_library:  # no fusesoc.conf: its directory is its library, for robobench and the builds' fusesoc
+        use_libraries([found.root])
+    return found
 
 
 def main(argv: Sequence[str] | None = None) -> int:
     args = parser().parse_args(argv)
-    say_which_checkout(args.command, Path.cwd())
+    before, libraries = projects.current_or_none(), os.environ.get("FUSESOC_CORES")
     try:
-        use_libraries(getattr(args, "cores_root", None))
-        with warnings.catch_warnings():  # restores the caller's warning display on return
+        with interrupt.handling(), warnings.catch_warnings():  # restores the caller's warning display on return
             warnings.showwarning = _report_note_printer(set())
-            return args.func(args)
+            project = _project(args)
+            if project is not None:
+                projects.use(project)
+            use_libraries(getattr(args, "cores_root", None))
+            return args.func(args, project)
     except RobobenchError as error:
         print(f"robobench: {error}", file=sys.stderr)
         return 2
+    except KeyboardInterrupt as stopped:
+        said = str(stopped)
+        print(f"robobench: interrupted{'; ' + said if said else ''}", file=sys.stderr)
+        return 130
+    except BrokenPipeError:  # the reader went away (`| head`): the rest of the output has nowhere to go
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141
+    finally:
+        projects.use(before)
+        if libraries is None:
+            os.environ.pop("FUSESOC_CORES", None)
+        else:
+            os.environ["FUSESOC_CORES"] = libraries
 
 
 if __name__ == "__main__":

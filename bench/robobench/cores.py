@@ -4,15 +4,15 @@
 from __future__ import annotations
 
 import hashlib
+import os
 from functools import cache
 from pathlib import Path
 
 from fusesoc.vlnv import Vlnv
 
 from robobench.errors import RobobenchError
+from robobench.project import current
 
-REPOSITORY = Path(__file__).resolve().parents[2]
-FUSESOC_CONF = REPOSITORY / "fusesoc.conf"
 HDL_FILE_TYPES = ("verilogSource", "systemVerilogSource")
 
 
@@ -21,14 +21,21 @@ def core_name(vlnv: Vlnv) -> str:
     return f"{vlnv.vendor}:{vlnv.library}:{vlnv.name}"
 
 
-@cache
 def fusesoc_session():
-    """fusesoc over the project's libraries. A .core file fusesoc cannot parse is an error here: fusesoc itself
-    prints a warning and leaves the core out, which would drop its builds from the matrix without a word."""
+    """fusesoc over the current project's libraries (robobench.project), read once a process for each project and
+    FUSESOC_CORES. A .core file fusesoc cannot parse is an error here: fusesoc itself prints a warning and leaves
+    the core out, which would drop its builds from the matrix without a word."""
+    return _session(current().conf, os.environ.get("FUSESOC_CORES", ""))
+
+
+@cache
+def _session(conf: Path | None, _cores: str):
+    """A project without a fusesoc.conf is its own library through FUSESOC_CORES (robobench.cli), as fusesoc's
+    own configuration files and its builds read it too."""
     from fusesoc.config import Config
     from fusesoc.fusesoc import Fusesoc
 
-    session = Fusesoc(Config(str(FUSESOC_CONF)))
+    session = Fusesoc(Config(str(conf) if conf else None))
     if session.parse_errors:
         core_file, message = session.parse_errors[0]
         raise RobobenchError(f"{core_file}: not a valid .core file ({' '.join(str(message).split())}); "
@@ -36,11 +43,15 @@ def fusesoc_session():
     return session
 
 
-@cache
 def libraries_digest() -> str:
     """SHA-256 of every .core file of the libraries (path and content): what fusesoc resolves a target from."""
+    return _libraries_digest(fusesoc_session())
+
+
+@cache
+def _libraries_digest(session) -> str:
     digest = hashlib.sha256()
-    for core in sorted(fusesoc_session().get_cores().values(), key=lambda core: str(core.core_file)):
+    for core in sorted(session.get_cores().values(), key=lambda core: str(core.core_file)):
         digest.update(str(core.core_file).encode() + b"\0" + Path(core.core_file).read_bytes())
     return digest.hexdigest()
 
@@ -49,7 +60,7 @@ def get_core(vlnv: Vlnv | str):
     """The core of that VLNV (or name without version) in the libraries, or a RobobenchError."""
     core = fusesoc_session().get_core(str(vlnv))
     if core is None:
-        raise RobobenchError(f"no core {vlnv} in the libraries of {FUSESOC_CONF}")
+        raise RobobenchError(f"no core {vlnv} in the libraries of {current().conf or current().root}")
     return core
 
 
@@ -75,13 +86,17 @@ def target_options(core, target: str) -> dict[str, object]:
     return dict(core.get_tool_options(flags) if "tool" in flags else core.get_flow_options(flags))
 
 
-@cache
 def _dependency_tree(vlnv: str, target: str) -> tuple[object, dict[str, object], tuple[object, ...]]:
+    return _solved(fusesoc_session(), vlnv, target)
+
+
+@cache
+def _solved(session, vlnv: str, target: str) -> tuple[object, dict[str, object], tuple[object, ...]]:
     """The core, its target's flags and its dependency tree as fusesoc solves it (dependencies first): solved once
     a process, as the session's cores are read once (the solver was most of a build key's time)."""
     core = get_core(vlnv)
     flags = target_flags(core, target)
-    return core, flags, tuple(fusesoc_session().cm.get_depends(core.name, flags))
+    return core, flags, tuple(session.cm.get_depends(core.name, flags))
 
 
 def dependencies(vlnv: Vlnv | str, target: str) -> list[tuple[object, list[dict]]]:
@@ -123,6 +138,14 @@ def _hdl_files(vlnv: Vlnv | str, target: str) -> list[tuple[Path, bool]]:
 def hdl_sources(vlnv: Vlnv | str, target: str = "default") -> list[Path]:
     """The Verilog files to compile, of a core and of every core it depends on, dependencies first."""
     return [path for path, include in _hdl_files(vlnv, target) if not include]
+
+
+def hdl_source(vlnv: Vlnv | str, file_name: str, target: str = "default") -> Path:
+    """The Verilog file of that name among a core's sources (its dependencies' too), as its .core file lists it."""
+    found = [path for path in hdl_sources(vlnv, target) if path.name == file_name]
+    if not found:
+        raise RobobenchError(f"{vlnv}: no source named {file_name} in its target {target}")
+    return found[0]
 
 
 def hdl_include_dirs(vlnv: Vlnv | str, target: str = "default") -> list[Path]:

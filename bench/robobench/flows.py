@@ -92,6 +92,7 @@ class Flow:
     label: str = ""              # how a table names its numbers, where the toolchain's name is not enough
     programs: bool = False       # its run stage programs a board (openFPGALoader): a build stops before it
     tool_api: bool = False       # edalize's older tool API: fusesoc names its work root <target>-<tool>
+    stages: tuple[str, ...] = ("yosys",)  # the launcher's stages a finished build ran, each exiting 0 (open flows)
 
     @property
     def edalize_name(self) -> str:
@@ -109,19 +110,21 @@ class Flow:
 
 FLOWS = (
     Flow("trellis", OPEN_TOOLCHAIN, ecp5_part, nextpnr="nextpnr-ecp5", bitstream=".bit",
-         report_tools=("yosys", "nextpnr-ecp5", "ecppack")),
+         report_tools=("yosys", "nextpnr-ecp5", "ecppack"), stages=("yosys", "nextpnr-ecp5", "ecppack")),
     Flow("icestorm", OPEN_TOOLCHAIN, ice40_part, nextpnr="nextpnr-ice40", bitstream=".bin",
-         report_tools=("yosys", "nextpnr-ice40", "icepack", "icetime")),
+         report_tools=("yosys", "nextpnr-ice40", "icepack", "icetime"), stages=("yosys", "nextpnr-ice40", "icepack")),
     Flow("apicula", OPEN_TOOLCHAIN, gowin_part, nextpnr="nextpnr-himbaechel-gowin", bitstream=".fs",
-         report_tools=("yosys", "nextpnr-himbaechel-gowin", "gowin_pack"), programs=True),
+         report_tools=("yosys", "nextpnr-himbaechel-gowin", "gowin_pack"), programs=True,
+         stages=("yosys", "nextpnr-himbaechel", "gowin_pack")),
     # Lattice Nexus through edalize's oxide tool (nextpnr-nexus, then prjoxide). GateMate through edalize's generic
     # yosys flow, placed, routed and packed by post-build hooks (targets/gatemate): edalize's own gatemate tool runs
     # the vendor's p_r.
     Flow("oxide", OPEN_TOOLCHAIN, _vendor_option("device"), nextpnr="nextpnr-nexus", bitstream=".bit",
-         report_tools=("yosys", "nextpnr-nexus", "prjoxide"), tool_api=True),
+         report_tools=("yosys", "nextpnr-nexus", "prjoxide"), tool_api=True,
+         stages=("yosys", "nextpnr-nexus", "prjoxide")),
     Flow("gatemate", OPEN_TOOLCHAIN, _vendor_option("device"), nextpnr="nextpnr-himbaechel-gatemate", bitstream=".bit",
          report_tools=("yosys", "nextpnr-himbaechel-gatemate", "gmpack"), tool="yosys", edalize="generic",
-         arches=("gatemate",)),
+         arches=("gatemate",), stages=("yosys", "nextpnr-himbaechel", "gmpack")),
     Flow("yosys", OPEN_TOOLCHAIN, lambda options: None, report_tools=("yosys",), tool="yosys", edalize="generic",
          arches=("ecp5", "ice40")),
     Flow("yosys-xc7", "yosys-xc7", _vendor_option("part"), report_tools=("yosys",), tool="yosys", edalize="generic",
@@ -129,10 +132,12 @@ FLOWS = (
     Flow("yosys-intel", "yosys-intel", _vendor_option("part"), report_tools=("yosys",), tool="yosys",
          edalize="generic", arches=("intel",),
          label="yosys-intel estimate (yosys synth_intel, M9K blocks by yosys' rules, not Quartus)"),
-    Flow("vivado", "vivado", _vendor_option("part"), program="vivado", report_tools=("vivado",)),
-    Flow("diamond", "diamond", _vendor_option("part"), program="diamondc", report_tools=("diamond",), tool_api=True),
+    # A vendor flow's stages are its own tools' (checked by the reports they leave, not by name).
+    Flow("vivado", "vivado", _vendor_option("part"), program="vivado", report_tools=("vivado",), stages=()),
+    Flow("diamond", "diamond", _vendor_option("part"), program="diamondc", report_tools=("diamond",), tool_api=True,
+         stages=()),
     Flow("quartus", "quartus", _vendor_option("device"), program="quartus_sh", report_tools=("quartus",),
-         tool_api=True),
+         tool_api=True, stages=()),
 )
 BY_NAME = {flow.name: flow for flow in FLOWS}
 OPEN_NEXTPNR = tuple(flow.nextpnr for flow in FLOWS if flow.nextpnr)  # each is the PyPI wheel yowasp-<name>

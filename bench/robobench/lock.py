@@ -11,15 +11,16 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from robobench.cores import REPOSITORY
+from robobench.project import current
 
 LOCK_NAME = ".robobench.lock"
 
 
 @contextmanager
-def holding_the_build_tree(build_root: Path = REPOSITORY / "build") -> Iterator[None]:
-    """Hold ``build_root``'s lock for the block; while another process holds it, say so once and wait."""
-    with holding(build_root, "run"):
+def holding_the_build_tree(build_root: Path | None = None) -> Iterator[None]:
+    """Hold ``build_root``'s lock (the current project's build tree by default) for the block; while another process
+    holds it, say so once and wait."""
+    with holding(build_root or current().build, "run"):
         yield
 
 

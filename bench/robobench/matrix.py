@@ -15,8 +15,9 @@ from pathlib import Path
 from fusesoc.vlnv import Vlnv
 
 from robobench import flows
-from robobench.cores import REPOSITORY, all_cores, core_name, input_files, target_flow, target_options
+from robobench.cores import all_cores, core_name, fusesoc_session, input_files, target_flow, target_options
 from robobench.errors import RobobenchError
+from robobench.project import current
 
 
 @dataclass(frozen=True)
@@ -49,11 +50,11 @@ class MatrixEntry:
 
 def matrix() -> list[MatrixEntry]:
     """Every buildable core x target of the libraries, open flows and vendor tools, sorted by core."""
-    return list(_entries())
+    return list(_entries(fusesoc_session()))
 
 
 @cache
-def _entries() -> tuple[MatrixEntry, ...]:
+def _entries(_session) -> tuple[MatrixEntry, ...]:
     """matrix(), read once a process as the libraries are (cores.fusesoc_session): a run asks for it three times
     (its filters, Table 5, the tables' parts), and each read walks every target's options."""
     entries = []
@@ -106,17 +107,19 @@ def select(cores: Sequence[str] | None = None, targets: Sequence[str] | None = N
 
 def changed_files(since: str) -> set[Path]:
     """Files changed between the git ref and the working tree (committed or not), as absolute paths."""
+    root = current().root
+
     def git(*args: str) -> subprocess.CompletedProcess[str]:
         try:
-            return subprocess.run(["git", *args], cwd=REPOSITORY, capture_output=True, text=True)
+            return subprocess.run(["git", *args], cwd=root, capture_output=True, text=True)
         except OSError as error:
             raise RobobenchError(f"--changed-since {since}: git cannot run here: {error}") from None
 
     verified = git("rev-parse", "--verify", "--quiet", f"{since}^{{commit}}")
     if verified.returncode != 0:
-        raise RobobenchError(f"--changed-since {since}: not a commit of the repository at {REPOSITORY} "
+        raise RobobenchError(f"--changed-since {since}: not a commit of the repository at {root} "
                              f"(a branch, tag or commit it has, such as HEAD~1 or origin/main)")
-    names = git("diff", "--name-only", since)
+    names, top = git("diff", "--name-only", since), git("rev-parse", "--show-toplevel")
     if names.returncode != 0:
         raise RobobenchError(f"--changed-since {since}: git diff failed: {names.stderr.strip()}")
-    return {(REPOSITORY / name).resolve() for name in names.stdout.split()}
+    return {(Path(top.stdout.strip()) / name).resolve() for name in names.stdout.split()}  # named from the top

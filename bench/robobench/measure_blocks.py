@@ -22,15 +22,15 @@ from collections.abc import Mapping
 from pathlib import Path
 
 from robobench.build import load_spec
-from robobench.cores import REPOSITORY
 from robobench.errors import RobobenchError
 from robobench.fileio import write_atomically
 from robobench.machine import describe
 from robobench.parsers.yosys import parse_stat_json
+from robobench.project import current
 from robobench.toolchain import tool_environment
 from robobench.toolchain.launcher import load_edam
 
-OUT = REPOSITORY / "reports" / "blocks.md"
+OUT = Path("blocks.md")  # in the project's reports directory
 APPS = ("follower_1cam", "follower_2cam", "tracker_3cam")
 SHOWN = ("LUT4", "CCU2C", "TRELLIS_FF", "DP16KD", "PFUMX", "L6MUX21")
 
@@ -159,12 +159,12 @@ def main() -> None:
              "ports, so they add up to more cells than the flattened build; each block's cells include its own "
              "sub-blocks.", ""]
     for app in args.apps:
-        work_root = REPOSITORY / load_spec(f"fpga-robotics:apps:{app}", args.target).work_root
+        work_root = load_spec(f"fpga-robotics:apps:{app}", args.target).directory
         rows = table(synthesize(work_root), flat_counts(work_root))
         print(f"{app} ({args.target})", *rows, sep="\n", end="\n\n")
         lines += [f"## {app} ({args.target})", "", *rows, ""]
-    write_atomically(OUT, "\n".join(lines))
-    print(f"wrote {OUT}")
+    write_atomically(current().own_reports / OUT, "\n".join(lines))
+    print(f"wrote {current().own_reports / OUT}")
 
 
 if __name__ == "__main__":

@@ -23,14 +23,14 @@ import tempfile
 import time
 from pathlib import Path
 
-from robobench.cores import REPOSITORY
 from robobench.fileio import write_atomically
 from robobench.machine import describe
 from robobench.measure_store import scratch_reports
 from robobench.names import STORE_NAME
+from robobench.project import current
 from robobench.toolchain.environment import DEFAULT_YOSYS_BACKEND, toolchain_identity
 
-OUT = REPOSITORY / "reports" / "parallel_builds.md"
+OUT = Path("parallel_builds.md")  # in the project's reports directory
 
 
 def children_cpu_seconds() -> float:
@@ -46,7 +46,7 @@ def build_pass(jobs: int, narrowing: list[str], scratch: Path) -> tuple[float, f
     command = [sys.executable, "-m", "robobench.cli", "run", "--rebuild", "-j", str(jobs), "--json",
                "--reports", str(reports), "--store", str(reports / STORE_NAME), *narrowing]
     cpu, start = children_cpu_seconds(), time.perf_counter()
-    done = subprocess.run(command, cwd=REPOSITORY, capture_output=True, text=True)
+    done = subprocess.run(command, cwd=current().root, capture_output=True, text=True)
     wall, cpu = time.perf_counter() - start, children_cpu_seconds() - cpu
     if done.returncode != 0:
         raise SystemExit(f"robobench run -j {jobs} failed (exit {done.returncode}):\n"
@@ -89,7 +89,7 @@ def main() -> None:
         "higher is better; the goal is at least 1.7).",
         "",
     ]
-    write_atomically(OUT, "\n".join(lines))
+    write_atomically(current().own_reports / OUT, "\n".join(lines))
 
 
 if __name__ == "__main__":

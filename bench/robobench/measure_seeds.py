@@ -24,13 +24,13 @@ from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from robobench.build import BuildSpec, load_spec
-from robobench.cores import REPOSITORY
 from robobench.errors import RobobenchError
 from robobench.fileio import write_atomically
 from robobench.goals import FMAX_MARGIN
 from robobench.machine import describe
 from robobench.parsers.builddir import read_build_directory
 from robobench.parsers.common import ReportNote
+from robobench.project import current
 from robobench.records import Record
 from robobench.toolchain import tool_environment
 from robobench.toolchain.environment import nextpnr_version
@@ -40,8 +40,8 @@ DEFAULT_BUILDS = tuple(f"fpga-robotics:apps:{app}:ulx3s_vga" for app in ("follow
                                                                          "tracker_3cam"))
 LAUNCHER = "$(EDALIZE_LAUNCHER) "
 DROPPED = {"-l", "--log", "--textcfg", "--fasm", "--report", "--write", "--seed"}  # each run sets its own
-WORK = REPOSITORY / "build" / "measure_seeds"
-OUT = REPOSITORY / "reports" / "placement_seeds"
+WORK = Path("measure_seeds")  # in the project's build tree
+OUT = Path("placement_seeds")  # in the project's reports directory
 
 
 def place_and_route_command(makefile: str, path: str) -> tuple[str, list[str]]:
@@ -72,9 +72,11 @@ def input_files(args: Sequence[str], work_root: Path) -> list[Path]:
     return [work_root / word for word in args if not word.startswith("-") and (work_root / word).is_file()]
 
 
-def place(spec: BuildSpec, seed: int, into: Path = WORK) -> list[Record]:
-    """The records of the build's place and route run again with ``--seed seed``, in its own directory."""
-    work_root = REPOSITORY / spec.work_root
+def place(spec: BuildSpec, seed: int, into: Path | None = None) -> list[Record]:
+    """The records of the build's place and route run again with ``--seed seed``, in its own directory (under
+    ``into``, the project's build/measure_seeds/ by default)."""
+    into = into or current().build / WORK
+    work_root = spec.directory
     makefile = work_root / "Makefile"
     if not makefile.is_file():
         raise RobobenchError(f"{spec.design} for {spec.target}: no build in {work_root} (make it with robobench run)")
@@ -125,7 +127,7 @@ def main() -> None:
         if not design:
             raise SystemExit(f"robobench.measure_seeds: {build!r}: expected DESIGN:TARGET")
         specs.append(load_spec(design, target))
-    default = {spec: read_build_directory(REPOSITORY / spec.work_root, spec.part, spec.family) for spec in specs}
+    default = {spec: read_build_directory(spec.directory, spec.part, spec.family) for spec in specs}
     with ThreadPoolExecutor(args.jobs) as pool:
         seeded = {(spec, seed): pool.submit(place, spec, seed) for spec in specs for seed in args.seeds}
         runs = {key: figures(future.result()) for key, future in seeded.items()}
@@ -150,8 +152,8 @@ def main() -> None:
                      *(f"{v:g}" for v in values), f"{min(values):g}", f"{statistics.median(values):g}"]
             rows.append(",".join(cells))
             lines.append("| " + " | ".join(cells) + " |")
-    write_atomically(OUT.with_suffix(".csv"), "\n".join(rows) + "\n")
-    write_atomically(OUT.with_suffix(".md"), "\n".join(lines) + "\n")
+    write_atomically(current().own_reports / OUT.with_suffix(".csv"), "\n".join(rows) + "\n")
+    write_atomically(current().own_reports / OUT.with_suffix(".md"), "\n".join(lines) + "\n")
     print("\n".join(lines))
 
 

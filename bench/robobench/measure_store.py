@@ -21,15 +21,15 @@ import tempfile
 import time
 from pathlib import Path
 
-from robobench.cores import REPOSITORY
 from robobench.fileio import write_atomically
 from robobench.machine import describe
 from robobench.names import STORE_NAME
+from robobench.project import current
 from robobench.schema import RESULTS, read_table
 from robobench.store import reuses_path
 from robobench.toolchain.environment import DEFAULT_YOSYS_BACKEND, toolchain_identity
 
-OUT = REPOSITORY / "reports" / "store_growth.md"
+OUT = Path("store_growth.md")  # in the project's reports directory
 
 
 def sizes(store: Path) -> tuple[int, int, int]:
@@ -43,15 +43,15 @@ def scratch_reports(reports: Path) -> None:
     """Copy what a run reads of the committed reports/ (results, builds, store, baseline) into ``reports``."""
     reports.mkdir(parents=True)
     for name in ("results.csv", "builds.csv", STORE_NAME, reuses_path(Path(STORE_NAME)).name):
-        if (REPOSITORY / "reports" / name).is_file():
-            shutil.copy2(REPOSITORY / "reports" / name, reports / name)
-    shutil.copytree(REPOSITORY / "reports" / "baseline", reports / "baseline")
+        if (current().own_reports / name).is_file():
+            shutil.copy2(current().own_reports / name, reports / name)
+    shutil.copytree(current().own_reports / "baseline", reports / "baseline")
 
 
 def run(reports: Path) -> float:
     start = time.perf_counter()
     done = subprocess.run([sys.executable, "-m", "robobench.cli", "run", "--reports", str(reports), "--store",
-                           str(reports / STORE_NAME)], cwd=REPOSITORY, capture_output=True, text=True)
+                           str(reports / STORE_NAME)], cwd=current().root, capture_output=True, text=True)
     if done.returncode != 0:
         raise SystemExit(f"robobench run failed (exit {done.returncode}):\n{(done.stdout + done.stderr)[-3000:]}")
     return time.perf_counter() - start
@@ -98,7 +98,7 @@ def main() -> None:
         "it repeats (`robobench.store`). Before that, each no-op run appended every row of the results again.",
         "",
     ]
-    write_atomically(OUT, "\n".join(lines))
+    write_atomically(current().own_reports / OUT, "\n".join(lines))
 
 
 if __name__ == "__main__":

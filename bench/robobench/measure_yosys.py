@@ -22,8 +22,9 @@ from contextlib import redirect_stdout
 from importlib import metadata
 from pathlib import Path
 
-from robobench.cores import REPOSITORY, hdl_sources
+from robobench.cores import hdl_sources
 from robobench.fileio import write_atomically
+from robobench.project import current
 from robobench.toolchain import tool_environment
 from robobench.toolchain.environment import DEFAULT_YOSYS_BACKEND
 from robobench.toolchain.yosys import BACKENDS, STAT_COMMAND
@@ -55,7 +56,7 @@ def main() -> None:
     options.add_argument("--leds", type=int, default=128)
     args = options.parse_args()
 
-    work = REPOSITORY / "build" / "measure_yosys"
+    work = current().build / "measure_yosys"
     work.mkdir(parents=True, exist_ok=True)
     os.chdir(work)  # relative paths only: YoWASP cannot see /tmp
     script = Path("synth.ys")
@@ -94,7 +95,7 @@ def main() -> None:
     verdict = ("It is the default" if faster == DEFAULT_YOSYS_BACKEND else
                f"The default is still {DEFAULT_YOSYS_BACKEND}: change DEFAULT_YOSYS_BACKEND")
     lines += ["", f"Faster: **{faster}**, by {ratio:.2f}x. {verdict} (`ROBOBENCH_YOSYS` overrides).", ""]
-    reports = REPOSITORY / "reports"
+    reports = current().own_reports
     write_atomically(reports / "yosys_backends.csv", "\n".join(rows) + "\n")
     write_atomically(reports / "yosys_backends.md", "\n".join(lines))
     print("\n".join(lines))

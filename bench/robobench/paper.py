@@ -13,14 +13,15 @@ import itertools
 import math
 from collections.abc import Mapping
 from functools import cache
+from pathlib import Path
 
 import pandas as pd
 
-from robobench.cores import REPOSITORY
+from robobench.project import current
 from robobench.schema import PAPER, blank, read_table
 from robobench.taxonomy import DIES, PACKAGE_IO, device_key, rated_capacity
 
-PUBLISHED = REPOSITORY / "reports" / "paper" / "resource_tables.csv"
+PUBLISHED = Path("paper") / "resource_tables.csv"  # in the project's own reports directory
 APPS = ("follower_1cam", "follower_2cam", "tracker_3cam")  # the paper's three camera robots
 # The apps' ULX3S open-flow build with the screen the published and the Diamond builds have (a VGA port): every
 # comparison reads it. The default ulx3s target sends the screen as DVI instead, which adds the link's logic and
@@ -33,9 +34,13 @@ PUBLISHED_UNITS = {"RAM16K": ("bram", "DP16KD"), "Logic Slice": ("logic", "SLICE
                    "Logic elements": ("logic", "LE"), "IO pins": ("io", "pin")}
 
 
+def published_path() -> Path:
+    return current().own_reports / PUBLISHED
+
+
 @cache
 def _published() -> pd.DataFrame:
-    table = read_table(PUBLISHED, PAPER)
+    table = read_table(published_path(), PAPER)
     table["percent_text"] = table["percent"]  # as printed: "34.40" keeps its digits
     table["percent"] = pd.to_numeric(table["percent"])
     return table

@@ -20,7 +20,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from robobench.build import BuildSpec
-from robobench.cores import REPOSITORY, target_parameters
+from robobench.cores import target_parameters
 from robobench.errors import RobobenchError
 from robobench.flows import flow_of
 from robobench.matrix import MatrixEntry, matrix
@@ -115,11 +115,12 @@ def build_bitstream(app: str, target: str, entry: MatrixEntry | None) -> Path:
         raise RobobenchError(f"{app} --target {target}: not an open-flow board target of the apps' .core files "
                              "(robobench run --list shows them)")
     # fusesoc's default work root, the one robobench run and a build by hand use too.
-    work_root = BuildSpec(entry.vlnv, target, entry.flow, entry.part).work_root
+    spec = BuildSpec(entry.vlnv, target, entry.flow, entry.part)
+    work_root = spec.work_root
     command = [sys.executable, "-m", "fusesoc.main", "run", "--setup", "--build", "--target", target,
                "--work-root", str(work_root), str(entry.vlnv)]
-    status = subprocess.call(command, env=tool_environment(), cwd=REPOSITORY)
-    bitstreams = sorted((REPOSITORY / work_root).glob(f"*{flow.bitstream}"))
+    status = subprocess.call(command, env=tool_environment(), cwd=spec.root)
+    bitstreams = sorted(spec.directory.glob(f"*{flow.bitstream}"))
     if status != 0 or not bitstreams:
         raise RobobenchError(f"building {app} --target {target} failed (exit {status}) in {work_root}")
     return bitstreams[0]
@@ -131,9 +132,15 @@ def program(app: str, target: str, flash: bool = False, bitstream: Path | None =
     board = board_of(target)
     if bitstream is not None and not bitstream.is_file():
         raise RobobenchError(f"{bitstream}: no such bitstream")
-    entry = next((e for e in matrix() if e.vlnv.name == app and e.target == target), None)
-    if entry is not None:
-        check_board_clock(app, target, board, target_parameters(entry.vlnv, target))
+    entries = [e for e in matrix() if e.vlnv.name == app]
+    if not entries:
+        raise RobobenchError(f"{app}: no such design in the matrix (robobench run --list names them)")
+    entry = next((e for e in entries if e.target == target), None)
+    if entry is None:
+        boards = sorted(e.target for e in entries if any(e.target == n or e.target.startswith(f"{n}_") for n in BOARDS))
+        raise RobobenchError(f"{app} --target {target}: no such target of {app}; its board targets are "
+                             f"{', '.join(boards) or 'none'}")
+    check_board_clock(app, target, board, target_parameters(entry.vlnv, target))
     loader = loader_program()
     if not board.has_sram and not flash:
         print(f"robobench: the {board.name}'s cable reaches only its SPI flash: writing the flash", file=sys.stderr)

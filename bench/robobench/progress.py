@@ -21,8 +21,8 @@ def describe(outcome: BuildOutcome) -> str:
     spec = outcome.spec
     if outcome.does_not_fit:
         return f"does not fit: {spec.design} for {spec.target} ({spec.part}) {outcome.does_not_fit}, see {outcome.log}"
-    if outcome.returncode != 0:
-        return f"FAILED {spec.design} for {spec.target}: exit {outcome.returncode}, see {outcome.log}"
+    if outcome.status == "failed":
+        return f"FAILED {spec.design} for {spec.target}: {outcome.reason}, see {outcome.log}"
     how = "unchanged, reused" if outcome.cached else f"built in {outcome.seconds:.1f} s"
     made = outcome.bitstream or "synthesis only"
     return f"{how}: {spec.design} for {spec.target} ({spec.part or spec.family}): {made}"
@@ -31,7 +31,7 @@ def describe(outcome: BuildOutcome) -> str:
 def json_line(outcome: BuildOutcome) -> str:
     spec = outcome.spec
     return json.dumps({"design": spec.design, "target": spec.target, "flow": spec.flow, "part": spec.part,
-                       "status": outcome.status, "reason": outcome.does_not_fit,
+                       "status": outcome.status, "reason": outcome.reason,
                        "exit": outcome.returncode, "seconds": round(outcome.seconds, 3), "log": str(outcome.log),
                        "bitstream": str(outcome.bitstream) if outcome.bitstream else None,
                        "records": len(outcome.records)})

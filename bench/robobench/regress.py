@@ -187,30 +187,36 @@ class Verdict:
     changes: pd.DataFrame
     rules: Rules
     baseline: Path
+    name: str  # how the report names the baseline's table (a path relative to the project)
 
     @property
     def failed(self) -> bool:
         return failed(self.changes, self.rules)
 
     def markdown(self) -> str:
-        return render(self.changes, self.rules, str(self.baseline / BASELINE_NAME))
+        return render(self.changes, self.rules, self.name)
 
 
 BASELINE_NAME, RULES_NAME = "results.csv", "rules.toml"
 
 
-def evaluate(current: pd.DataFrame, baseline: Path, ran: pd.DataFrame | None = None) -> Verdict:
-    """The gate's verdict on ``current`` against the baseline directory (its results.csv and rules.toml)."""
+def evaluate(current: pd.DataFrame, baseline: Path, ran: pd.DataFrame | None = None,
+             name: str | None = None) -> Verdict:
+    """The gate's verdict on ``current`` against the baseline directory (its results.csv and rules.toml); ``ran``
+    is the run's builds (results.this_run of its build list); ``name`` how the report names the baseline."""
     table = baseline / BASELINE_NAME
     if not table.is_file():
         raise RobobenchError(f"{table}: no baseline; accept a run with `robobench regress --update-baseline`")
     rules = load_rules(baseline / RULES_NAME)
-    return Verdict(compare(current, read_table(table, RESULTS), rules, ran), rules, baseline)
+    return Verdict(compare(current, read_table(table, RESULTS), rules, ran), rules, baseline, name or str(table))
 
 
-def accept(current: pd.DataFrame, baseline: Path, ran: pd.DataFrame | None = None) -> tuple[Path, pd.DataFrame]:
+def accept(current: pd.DataFrame, baseline: Path, destination: Path | None = None,
+           ran: pd.DataFrame | None = None) -> tuple[Path, pd.DataFrame]:
     """Make the run the baseline: the rows of its builds (``ran``, else every build in ``current``) replace theirs
-    in ``baseline``/results.csv, the others stay. Returns the file and the whole new baseline."""
+    in ``baseline``/results.csv, the others stay; written to ``destination`` (``baseline`` unless given, with
+    ``baseline``'s rules beside it). Returns the file and the whole new baseline."""
+    destination = destination or baseline
     path = baseline / BASELINE_NAME
     base = read_table(path, RESULTS) if path.exists() else empty(RESULTS)
     ran = ran if ran is not None else current
@@ -218,5 +224,7 @@ def accept(current: pd.DataFrame, baseline: Path, ran: pd.DataFrame | None = Non
     # baseline keeps as they were (adding them again would count each of those metrics twice).
     rows = current[key_strings(current).isin(set(key_strings(ran)))]
     accepted = update(base, rows, ran)
-    write_atomically(path, to_csv(accepted))
-    return path, accepted
+    if destination != baseline and (baseline / RULES_NAME).is_file() and not (destination / RULES_NAME).is_file():
+        write_atomically(destination / RULES_NAME, (baseline / RULES_NAME).read_text())
+    write_atomically(destination / BASELINE_NAME, to_csv(accepted))
+    return destination / BASELINE_NAME, accepted

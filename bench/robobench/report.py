@@ -13,10 +13,11 @@ from pathlib import Path
 
 import pandas as pd
 
-from robobench import regress
+from robobench import fileio, regress
 from robobench.fileio import write_atomically
 from robobench.goals import goal_table
-from robobench.results import build_summary, provenance_line
+from robobench.project import current
+from robobench.results import build_summary, provenance_line, this_run
 from robobench.schema import cell_text
 from robobench.tables import TEMPLATES
 
@@ -29,7 +30,8 @@ PLOT_TITLES = {"fig9_resources": "Resource use per app (Fig. 9 style)", "fmax": 
 def _gate_html(results: pd.DataFrame, baseline: Path, builds: pd.DataFrame | None) -> str:
     if not (baseline / regress.BASELINE_NAME).is_file():
         return "<p>No baseline committed yet.</p>"
-    verdict = regress.evaluate(results, baseline, builds)
+    name = current().relative(baseline / regress.BASELINE_NAME)
+    verdict = regress.evaluate(results, baseline, this_run(builds), name)
     counts = ", ".join(f"{n} {s}" for s, n in verdict.changes["status"].value_counts().items())
     shown = verdict.changes[verdict.changes["status"].isin(regress.SHOWN)][
         ["status", "design", "target", "tool", "resource", "native_name", "clock", "value_base", "value_new"]]
@@ -37,14 +39,14 @@ def _gate_html(results: pd.DataFrame, baseline: Path, builds: pd.DataFrame | Non
     reason = regress.nothing_compared(verdict.changes)
     note = f"<p>{html.escape(reason)}</p>\n" if reason else ""
     return (f"<p><strong>{'FAIL' if verdict.failed else 'PASS'}</strong> against "
-            f"{html.escape(str(baseline / regress.BASELINE_NAME))}: {html.escape(counts)}</p>\n{note}{table}")
+            f"{html.escape(verdict.name)}: {html.escape(counts)}</p>\n{note}{table}")
 
 
-def write_report(results: pd.DataFrame, tables: list[str], plots: Path, baseline: Path, path: Path,
+def write_report(results: pd.DataFrame, tables: list[str], plots: list[Path], baseline: Path, path: Path,
                  builds: pd.DataFrame | None = None, closed_loop: Path | None = None) -> Path:
-    """The page: provenance, the gate, the goals, the paper's tables (as rendered to HTML), the plots, and what
-    ``closed_loop`` holds of `robobench sim` (its plots inline, its animations as data URIs)."""
-    svgs = [(PLOT_TITLES.get(p.stem, p.stem), _inline_svg(p)) for p in sorted(plots.glob("*.svg"))]
+    """The page: provenance, the gate, the goals, the paper's tables (as rendered to HTML), the plots (SVG files),
+    and what ``closed_loop`` holds of `robobench sim` (its plots inline, its animations as data URIs)."""
+    svgs = [(PLOT_TITLES.get(p.stem, p.stem), _inline_svg(p)) for p in sorted(plots)]
     loop_svgs, loop_gifs = [], []
     if closed_loop is not None and closed_loop.is_dir():
         loop_svgs = [(p.stem.replace("_", " "), _inline_svg(p)) for p in sorted(closed_loop.glob("*.svg"))]
@@ -74,7 +76,7 @@ def _html_table(table: pd.DataFrame, marked: str | None = None) -> str:
 
 
 def _inline_svg(path: Path) -> str:
-    text = path.read_text()
+    text = fileio.read_text(path)
     return text[text.index("<svg"):]  # drop the XML prolog and doctype: inline SVG in HTML needs neither
 
 

@@ -20,13 +20,13 @@ from pathlib import Path
 import pandas as pd
 
 from robobench.build import BuildOutcome
-from robobench.cores import REPOSITORY
 from robobench.errors import RobobenchError
 from robobench.fileio import write_atomically
 from robobench.flows import toolchain_of
 from robobench.names import BUILDS_NAME, RESULTS_NAME
+from robobench.project import current
 from robobench.records import Record
-from robobench.schema import BUILDS, RESULTS, cell_text, empty, read_table, to_csv, typed
+from robobench.schema import BUILDS, RESULTS, Schema, cell_text, empty, read_table, to_csv, typed
 
 BUILD_KEY = ["design", "target", "toolchain"]  # one build: its rows are replaced together
 COLUMNS = RESULTS.names
@@ -34,8 +34,10 @@ MARKDOWN_COLUMNS = ["design", "target", "device", "tool", "tool_version", "resou
                     "available", "percent", "clock", "fmax_mhz", "constraint_mhz", "met"]
 
 
-def git_state(root: Path = REPOSITORY) -> tuple[str | None, bool | None]:
-    """(commit, dirty) of the checkout, or (None, None) outside git."""
+def git_state(root: Path | None = None) -> tuple[str | None, bool | None]:
+    """(commit, dirty) of the checkout of ``root`` (the current project's by default), or (None, None) outside
+    git."""
+    root = root or current().root
     try:
         commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True,
                                 check=True).stdout.strip()
@@ -58,8 +60,9 @@ def provenance(yosys_backend: str | None = None) -> dict[str, object]:
 
 def _rows(records: Iterable[Record], design: str, target: str | None, toolchain: str,
           shared: dict[str, object]) -> list[dict[str, object]]:
-    return [{"design": design, "target": target, **record.as_dict(), "toolchain": toolchain, **shared}
-            for record in records]
+    root = current()
+    return [{"design": design, "target": target, **record.as_dict(), "file": root.relative(record.file),
+             "toolchain": toolchain, **shared} for record in records]
 
 
 def records_table(records: Iterable[Record], design: str, target: str | None, toolchain: str,
@@ -93,10 +96,9 @@ def build_list(outcomes: Iterable[BuildOutcome], skipped: Iterable[Skipped], sha
     rows = []
     for outcome in outcomes:
         spec = outcome.spec
-        reason = outcome.does_not_fit or (f"exit {outcome.returncode}" if outcome.returncode else None)
         rows.append({"design": spec.design, "target": spec.target, "toolchain": toolchain_of(spec.flow),
-                     "flow": spec.flow, "part": spec.part, "status": outcome.status, "reason": reason,
-                     "seconds": round(outcome.seconds, 3), "log": str(outcome.log)})
+                     "flow": spec.flow, "part": spec.part, "status": outcome.status, "reason": outcome.reason,
+                     "seconds": round(outcome.seconds, 3), "log": current().relative(outcome.log)})
     rows += [{"design": s.design, "target": s.target, "toolchain": toolchain_of(s.flow), "flow": s.flow,
               "status": "skipped", "reason": s.reason} for s in skipped]
     table = pd.DataFrame(rows, columns=BUILDS.names)
@@ -104,12 +106,13 @@ def build_list(outcomes: Iterable[BuildOutcome], skipped: Iterable[Skipped], sha
     return typed(table, BUILDS)
 
 
-def merged_build_list(tables: Iterable[tuple[Path, pd.DataFrame]]) -> pd.DataFrame:
-    """The build list of a merge: one row per build found in each merged table, status "merged"."""
+def merged_build_list(tables: Iterable[tuple[Path, pd.DataFrame]], shared: dict[str, object]) -> pd.DataFrame:
+    """The build list of a merge: one row per build found in each merged table, status "merged", listed at the
+    merge's date (``shared``, its provenance): the merge is the run the gate then compares."""
     rows = [{"design": design, "target": target, "toolchain": toolchain, "status": "merged",
-             "reason": f"from {path}", "run_date": date}
+             "reason": f"from {path}", "run_date": shared.get("run_date"), "git_commit": shared.get("git_commit")}
             for path, table in tables
-            for (design, target, toolchain), date in table.groupby(BUILD_KEY, dropna=False)["run_date"].max().items()]
+            for design, target, toolchain in table.groupby(BUILD_KEY, dropna=False).groups]
     return typed(pd.DataFrame(rows, columns=BUILDS.names), BUILDS)
 
 
@@ -121,14 +124,30 @@ def key_strings(table: pd.DataFrame, columns: list[str] = BUILD_KEY) -> pd.Serie
     return cells[columns[0]].str.cat([cells[c] for c in columns[1:]], sep="|")
 
 
-def update(existing: pd.DataFrame, rows: pd.DataFrame, replaced: pd.DataFrame) -> pd.DataFrame:
+def update(existing: pd.DataFrame, rows: pd.DataFrame, replaced: pd.DataFrame, schema: Schema = RESULTS
+           ) -> pd.DataFrame:
     """``existing`` with the rows of every build in ``replaced`` (design, target, toolchain) swapped for
-    ``rows``: a failed build's old rows go too, so no number outlives the build that made it."""
+    ``rows``: a failed build's old rows go too, so no number outlives the build that made it. A build's new rows
+    stand where its old ones stood (a new build's at the end), so an update changes no other line of the file."""
     if existing.empty:
-        return typed(rows, RESULTS)
-    kept = existing[~key_strings(existing).isin(set(key_strings(replaced)))]
-    return typed(pd.concat([kept, rows], ignore_index=True) if not rows.empty else kept.reset_index(drop=True),
-                 RESULTS)
+        return typed(rows, schema)
+    old = key_strings(existing)
+    kept = ~old.isin(set(key_strings(replaced)))
+    first = pd.Series(range(len(existing)), index=old.to_numpy()).groupby(level=0).min()
+    places = [pd.Series(range(len(existing)), dtype=float)[kept.to_numpy()],
+              key_strings(rows).map(first).astype(float).fillna(len(existing)) - 0.5]
+    table = pd.concat([existing[kept.to_numpy()], rows], ignore_index=True)
+    order = pd.concat(places, ignore_index=True).sort_values(kind="stable").index
+    return typed(table.loc[order].reset_index(drop=True), schema)
+
+
+def this_run(builds: pd.DataFrame | None) -> pd.DataFrame | None:
+    """Of a build list that keeps every build's last status, the builds of the run (or merge) that wrote it last:
+    those listed at its date."""
+    if builds is None or builds.empty:
+        return builds
+    dates = builds.reindex(columns=["run_date"])["run_date"].fillna("")  # a list with no dates is one run
+    return builds[dates == dates.max()]
 
 
 def read_results(path: Path) -> pd.DataFrame:
@@ -167,14 +186,16 @@ def provenance_line(table: pd.DataFrame) -> str:
 
 
 def build_summary(builds: pd.DataFrame | None) -> str:
-    """What the last run did: built, reused, skipped and why, failed (with the log)."""
+    """What the last run did (built, reused, skipped, failed) and the tools it ran; then every build of the list
+    that gave no numbers when it was last run, and why (skipped, did not fit, failed, with the log)."""
     if builds is None or builds.empty:
         return "No build list: these results were merged or imported, not run here.\n"
-    counts = builds["status"].value_counts()
+    last = this_run(builds)
+    counts = last["status"].value_counts()
     lines = ["The last run: " + ", ".join(f"{counts[s]} {s}" for s in ("built", "reused", "merged", "skipped",
                                                                        "does not fit", "failed")
                                           if counts.get(s, 0)) + "."]
-    tools = builds["tools"].dropna().unique() if "tools" in builds else []
+    tools = last["tools"].dropna().unique() if "tools" in last else []
     if len(tools):
         lines.append(f"Tools: {tools[0]}.")
     for row in builds[builds["status"].isin(["skipped", "does not fit", "failed"])].itertuples(index=False):

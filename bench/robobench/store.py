@@ -22,6 +22,7 @@ from pathlib import Path
 import pandas as pd
 
 from robobench.fileio import write_atomically
+from robobench.project import shown
 from robobench.results import BUILD_KEY, key_strings
 from robobench.schema import RESULTS, REUSES, RUN, cell_text, empty, read_table, to_csv, typed
 
@@ -101,7 +102,7 @@ class Appended:
     reused_builds: int
 
     def summary(self, store: Path) -> str:
-        return (f"added {self.added_rows} rows to {store}"
+        return (f"added {self.added_rows} rows to {shown(store)}"
                 + (f" ({self.reused_builds} builds measured as before: one line each in {reuses_path(store).name})"
                    if self.reused_builds else ""))
 

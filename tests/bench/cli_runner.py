@@ -6,7 +6,7 @@ from __future__ import annotations
 import subprocess
 import sys
 
-from robobench.cores import REPOSITORY
+from repository import REPOSITORY
 
 
 def robobench(*args: str, timeout: float = 600) -> subprocess.CompletedProcess[str]:

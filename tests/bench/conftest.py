@@ -1,9 +1,9 @@
 # SPDX-License-Identifier: MIT
 import pytest
 
+from repository import REPOSITORY
 from robobench.build import BuildOutcome, load_spec
 from robobench.cache import build_or_reuse
-from robobench.cores import REPOSITORY
 from robobench.lock import holding
 from robobench.toolchain import tool_environment
 

@@ -11,8 +11,8 @@ from pathlib import Path
 
 import pytest
 
+from repository import REPOSITORY
 from robobench.cli import main
-from robobench.cores import REPOSITORY
 
 COMMITTED = (REPOSITORY / "reports" / "results.csv").read_text()
 LINES = COMMITTED.splitlines(keepends=True)
@@ -44,7 +44,7 @@ OLD = "what an earlier run wrote\n"
 def commands(bad: Path, out: Path) -> dict[str, tuple[list[str], Path]]:
     """Each command with the broken file in its input, and one output it must leave untouched."""
     return {
-        "tables": (["tables", "--store", str(bad), "--out", str(out)], out / "table1.md"),
+        "tables": (["tables", "--store", str(bad), "--reports", str(out)], out / "tables" / "table1.md"),
         "report": (["report", "--results", str(bad), "--reports", str(out)], out / "report.html"),
         "goals": (["goals", "--results", str(bad), "--reports", str(out)], out / "goals.md"),
         "regress": (["regress", "--results", str(bad), "--update-baseline", "--baseline", str(out)],
@@ -63,6 +63,7 @@ def test_a_broken_table_is_one_clear_error(command: str, kind: str, tmp_path: Pa
     out = tmp_path / "out"
     out.mkdir()
     arguments, output = commands(bad, out)[command]
+    output.parent.mkdir(exist_ok=True)
     output.write_text(OLD)
     assert main(arguments) == 2
     said = capsys.readouterr().err

@@ -17,9 +17,9 @@ import pytest
 from fusesoc.vlnv import Vlnv
 
 from conftest import FIXTURES
+from repository import REPOSITORY
 from robobench.build import BuildSpec, load_spec, read_reports
 from robobench.cache import RECORDS_FILE, build_key, kept_toolchain_identity, remembered_records
-from robobench.cores import REPOSITORY
 from robobench.parsers.builddir import NEXTPNR_REPORT
 from robobench.parsers.common import ReportNote
 from robobench.schema import RESULTS, read_table, to_csv

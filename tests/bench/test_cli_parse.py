@@ -13,7 +13,7 @@ import pytest
 from cli_runner import robobench
 
 from conftest import FIXTURES
-from robobench.cores import REPOSITORY
+from repository import REPOSITORY
 from robobench.schema import RESULTS, blank, read_table
 from robobench.store import load
 

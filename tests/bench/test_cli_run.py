@@ -11,10 +11,10 @@ import pandas as pd
 import pytest
 from fusesoc.vlnv import Vlnv
 
+from repository import REPOSITORY
 from robobench import cache
 from robobench.build import BuildOutcome, BuildSpec, load_spec
 from robobench.cli import main
-from robobench.cores import REPOSITORY
 from robobench.pipeline import longest_first
 from robobench.schema import BUILDS, RESULTS, read_table, to_csv
 

@@ -12,7 +12,7 @@ import sys
 import time
 from pathlib import Path
 
-from robobench.cores import REPOSITORY
+from repository import REPOSITORY
 from robobench.lock import LOCK_NAME
 from robobench.schema import RESULTS, read_table
 from robobench.store import load

@@ -9,7 +9,7 @@ from __future__ import annotations
 import pandas as pd
 import pytest
 
-from robobench.cores import REPOSITORY
+from repository import REPOSITORY
 from robobench.family_table import long_table, render
 from robobench.results import read_builds
 from robobench.schema import RESULTS, read_table

@@ -4,7 +4,7 @@ included; on a hand-made stat, and on the LED demo's ULX3S build, whose eight LE
 
 from __future__ import annotations
 
-from robobench.cores import REPOSITORY
+from repository import REPOSITORY
 from robobench.measure_blocks import block_name, instances, synthesize, table, top_module, totals
 
 # top holds two A and a plain module C (named without its backslash where it is used); each A holds one B.

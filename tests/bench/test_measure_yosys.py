@@ -10,7 +10,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from robobench.cores import REPOSITORY
+from repository import REPOSITORY
 
 
 def test_measure_yosys_runs_from_a_checkout_under_tmp(tmp_path: Path) -> None:

@@ -10,8 +10,8 @@ from pathlib import Path
 
 import pytest
 
+from repository import REPOSITORY
 from robobench.build import load_spec, run_build
-from robobench.cores import REPOSITORY
 from robobench.progress import describe
 from robobench.toolchain import tool_environment
 from robobench.toolchain.environment import find_program

@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from robobench.cores import REPOSITORY
+from repository import REPOSITORY
 from robobench.errors import ParseError
 from robobench.parsers.builddir import read_build_directory
 from robobench.parsers.common import ReportNote

@@ -11,8 +11,8 @@ import sys
 
 import pytest
 
+from repository import REPOSITORY
 from robobench import matrix
-from robobench.cores import REPOSITORY
 from robobench.plan import jobs, nightly_plan
 
 ENTRIES = matrix.select()

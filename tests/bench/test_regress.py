@@ -15,9 +15,9 @@ import pandas as pd
 import pytest
 
 from conftest import FIXTURES
+from repository import REPOSITORY
 from robobench import regress
 from robobench.cli import main
-from robobench.cores import REPOSITORY
 from robobench.parsers.detect import parse_file
 from robobench.results import provenance, records_table
 from robobench.schema import RESULTS, read_table, to_csv

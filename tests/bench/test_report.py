@@ -13,8 +13,8 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
+from repository import REPOSITORY
 from robobench.cli import main
-from robobench.cores import REPOSITORY
 from robobench.plots import _unless_drawn, trend_points
 from robobench.report import CHROMIUM, write_report
 from robobench.results import read_builds, read_results
@@ -75,8 +75,9 @@ def test_the_page_shows_what_the_gate_finds(reports: Path, tmp_path: Path) -> No
     table.to_csv(accepted, index=False)
     results_csv = REPOSITORY / "reports" / "results.csv"
     tables = [path.read_text() for path in sorted((reports / "tables").glob("*.html"))]
-    page = write_report(read_results(results_csv), tables, reports / "plots", tmp_path / "baseline",
-                        tmp_path / "report.html", read_builds(results_csv), reports / "sim").read_text()
+    plots = sorted((reports / "plots").glob("*.svg"))
+    page = write_report(read_results(results_csv), tables, plots, tmp_path / "baseline", tmp_path / "report.html",
+                        read_builds(results_csv), reports / "sim").read_text()
     assert "Regression gate" in page and "FAIL" in page
     rows = re.findall(r"<tr>(.*?)</tr>", page, re.S)
     assert [r for r in rows if "regression" in r and "follower_1cam" in r and "DP16KD" in r and ">ulx3s<" in r]

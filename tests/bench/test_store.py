@@ -9,7 +9,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from robobench.cores import REPOSITORY
+from repository import REPOSITORY
 from robobench.schema import RESULTS, REUSES, read_table
 from robobench.store import append, load, measured, reuses_path
 

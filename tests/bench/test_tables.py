@@ -14,7 +14,7 @@ import pandas as pd
 import pytest
 
 from conftest import FIXTURES
-from robobench.cores import REPOSITORY
+from repository import REPOSITORY
 from robobench.paper import published
 from robobench.parsers.detect import parse_file
 from robobench.publish import write_every_table

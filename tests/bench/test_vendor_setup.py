@@ -11,9 +11,10 @@ import shutil
 import pytest
 
 from fusesoc_in_process import fusesoc_run
+from repository import REPOSITORY
 from robobench.build import load_spec
 from robobench.cli import main
-from robobench.cores import REPOSITORY, get_core, hdl_sources
+from robobench.cores import get_core, hdl_sources
 from robobench.flows import vendor_programs
 from robobench.matrix import matrix
 

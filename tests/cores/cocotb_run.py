@@ -21,7 +21,8 @@ from bench_parameters import PARAMETER_PREFIX, SETTING_PREFIX
 from cocotb_tools.check_results import get_results
 from cocotb_tools.runner import Runner, get_runner
 
-from robobench.cores import REPOSITORY, hdl_include_dirs, hdl_sources
+from repository import REPOSITORY
+from robobench.cores import hdl_include_dirs, hdl_sources
 from robobench.lock import holding
 
 SIM_BUILD = REPOSITORY / "build" / "sim"

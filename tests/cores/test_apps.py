@@ -8,8 +8,9 @@ from pathlib import Path
 import pytest
 from cocotb_run import BENCH_HDL, run_cocotb
 
+from repository import REPOSITORY
 from robobench.build import load_spec, run_build
-from robobench.cores import REPOSITORY, cores_with_target, hdl_sources
+from robobench.cores import cores_with_target, hdl_sources
 from robobench.toolchain import tool_environment
 
 APPS = {"follower_1cam": (1, 0), "follower_2cam": (2, 0), "tracker_3cam": (2, 1)}

@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 from cocotb_run import BENCH_HDL, SIM_BUILD, run_cocotb
 
-from robobench.cores import REPOSITORY, hdl_sources
+from repository import REPOSITORY
+from robobench.cores import hdl_sources
 
 # The README's picture of the link: the first 1x80x60 case's decoded frame, which each run must reproduce exactly.
 SHOWN = REPOSITORY / "docs" / "dvi_decoded_frame.png"

@@ -8,8 +8,9 @@ import pytest
 from fusesoc.vlnv import Vlnv
 
 from fusesoc_in_process import fusesoc_run
+from repository import REPOSITORY
 from robobench.build import load_spec
-from robobench.cores import REPOSITORY, cores_with_target
+from robobench.cores import cores_with_target
 from robobench.toolchain import tool_environment
 
 LINTED = cores_with_target("lint")
@@ -72,7 +73,7 @@ def test_the_dvi_follower_lints_clean() -> None:
     import re
     import subprocess
 
-    from robobench.cores import REPOSITORY, hdl_include_dirs, hdl_sources
+    from robobench.cores import hdl_include_dirs, hdl_sources
     from robobench.toolchain.environment import package_dir
 
     sources = [p for p in hdl_sources("fpga-robotics:apps:follower") if p.name != "follower_headless.v"]

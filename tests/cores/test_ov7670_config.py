@@ -6,7 +6,7 @@ import sys
 
 from cocotb_run import run_cocotb
 
-from robobench.cores import REPOSITORY
+from repository import REPOSITORY
 
 CONFIG = REPOSITORY / "cores" / "vision" / "ov7670_config"
 

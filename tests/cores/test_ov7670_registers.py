@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import importlib.util
 
-from robobench.cores import REPOSITORY
+from repository import REPOSITORY
 
 # From the Linux driver.
 REG_CLKRC, CLK_EXT, CLK_SCALE = 0x11, 0x40, 0x3F

@@ -106,7 +106,7 @@ def test_messages_arrive_within_the_frame_they_are_applied_in() -> None:
 
 def test_robobench_sim_prints_scenes_and_a_summary(tmp_path, capsys) -> None:
     video = tmp_path / "scene0.gif"
-    assert main(["sim", "follower_2cam", "--scenes", "2", "--seed", "3", "--json", "--out", str(tmp_path),
+    assert main(["sim", "follower_2cam", "--scenes", "2", "--seed", "3", "--json", "--reports", str(tmp_path),
                  "--video", str(video)]) == 0
     lines = [json.loads(line) for line in capsys.readouterr().out.splitlines()]
     scenes, summary = [line["scene"] for line in lines[:-1]], lines[-1]
@@ -114,8 +114,9 @@ def test_robobench_sim_prints_scenes_and_a_summary(tmp_path, capsys) -> None:
     assert summary["summary"]["scenes"] == 2
     assert summary["summary"]["reached"] == sum(s["reached"] for s in scenes)
     assert summary["reach_m"] == pytest.approx(loop.reach_distance(app_config("follower_2cam")))
-    assert sorted(p.name for p in tmp_path.iterdir()) == ["follower_2cam_still_trajectories.png",
-                                                         "follower_2cam_still_trajectories.svg", "scene0.gif"]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["scene0.gif", "sim"]
+    assert sorted(p.name for p in (tmp_path / "sim").iterdir()) == ["follower_2cam_still_trajectories.png",
+                                                                  "follower_2cam_still_trajectories.svg"]
     animation = iio.imread(video, index=None)
     assert len(animation) == math.ceil(scenes[0]["frames"] / 3)  # every third camera frame
 
@@ -142,16 +143,16 @@ def test_a_sweep_compares_the_points_on_the_same_scenes(tmp_path, capsys) -> Non
     """Steering the wrong way and the right way over the same seeded scenes: the CSV has both points, and the right
     way reaches more often."""
     assert main(["sim", "follower_2cam", "--scenes", "2", "--seed", str(11), "--sweep", "K_STEER=-25,25",
-                 "--time-limit", "5", "--out", str(tmp_path)]) == 0
-    table = pd.read_csv(tmp_path / "follower_2cam_still_sweep_K_STEER.csv")
+                 "--time-limit", "5", "--reports", str(tmp_path)]) == 0
+    table = pd.read_csv(tmp_path / "sim" / "follower_2cam_still_sweep_K_STEER.csv")
     assert table["K_STEER"].tolist() == [-25, 25] and table["scenes"].tolist() == [2, 2]
     assert table.loc[1, "success_rate"] > table.loc[0, "success_rate"]
-    assert (tmp_path / "follower_2cam_still_sweep_K_STEER.svg").is_file()
+    assert (tmp_path / "sim" / "follower_2cam_still_sweep_K_STEER.svg").is_file()
     assert "K_STEER=25: reached" in capsys.readouterr().out
 
 
 def test_a_time_limit_stops_a_scene_not_reached(tmp_path, capsys) -> None:
     assert main(["sim", "follower_2cam", "--scenes", "1", "--kind", "behind", "--time-limit", "0.5", "--json",
-                 "--out", str(tmp_path)]) == 0
+                 "--reports", str(tmp_path)]) == 0
     scene = json.loads(capsys.readouterr().out.splitlines()[0])["scene"]
     assert not scene["reached"] and 0.5 <= scene["simulated_s"] < 0.5 + FRAME_SECONDS

@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-from robobench.cores import REPOSITORY, target_parameters
+from robobench.cores import hdl_source, target_parameters
 from robobench.sim.rtl import HarnessProcess, ModelSpec, build, check_parameters, in_order
 
 APP = "self_balancing"
@@ -78,7 +78,7 @@ def imu_bytes(angle_deg: float) -> tuple[int, int]:
 
 
 def app_parameters(overrides: Mapping[str, int] | None = None) -> dict[str, int]:
-    check_parameters(overrides or {}, REPOSITORY / "cores" / "apps" / APP / f"{APP}.v")
+    check_parameters(overrides or {}, hdl_source(f"fpga-robotics:apps:{APP}", f"{APP}.v", BOARD_TARGET))
     declared = target_parameters(f"fpga-robotics:apps:{APP}", BOARD_TARGET)
     parameters = {**DEFAULTS, **{n: int(v["default"]) for n, v in declared.items() if "default" in v}}
     parameters.update(overrides or {})

@@ -120,6 +120,10 @@ def run_sweep(args: argparse.Namespace) -> int:
     """Every point of the grid: the same seeded scenes, its success rate and median time to reach."""
     axes = parse_sweep(args.sweep)
     base = parse_parameters(args.param)
+    both = sorted(set(axes) & set(base))
+    if both:
+        raise RobobenchError(f"--sweep and --param both set {', '.join(both)}: a swept parameter takes each of its "
+                             "--sweep values, so --param cannot set it too")
     drive = world_model(DriveModel, args.world)
     rows = []
     for point in itertools.product(*axes.values()):
@@ -150,6 +154,12 @@ def run_sweep(args: argparse.Namespace) -> int:
 
 def run(args: argparse.Namespace) -> int:
     if args.app == balance.APP:
+        unused = [option for option, given in (("--sweep", args.sweep), ("--kind", args.kind != "still"),
+                                               ("--lighting", args.lighting is not None), ("--video", args.video))
+                  if given]
+        if unused:
+            raise RobobenchError(f"{', '.join(unused)}: the followers' options; self_balancing has no camera, ball or "
+                                 "sweep")
         return run_self_balancing(args)
     if args.sweep:
         return run_sweep(args)

@@ -12,15 +12,16 @@ from __future__ import annotations
 
 import argparse
 import time
+from pathlib import Path
 
-from robobench.cores import REPOSITORY
 from robobench.fileio import write_atomically
 from robobench.machine import describe
+from robobench.project import current
 from robobench.sim import loop
 from robobench.sim.rtl import APPS, DROPPED_LINE_BYTES, TIMING, app_config, build_model
 from robobench.toolchain.environment import verilator_version
 
-OUT = REPOSITORY / "reports" / "sim" / "fps.md"
+OUT = Path("sim") / "fps.md"  # in the project's reports directory
 REAL_TIME_FPS = 30
 
 
@@ -68,8 +69,8 @@ def main() -> None:
         "(320x240, every second line kept) needs about twice the cycles of a 160x120 app per frame.",
         "",
     ]
-    write_atomically(OUT, "\n".join(lines))
-    print(f"wrote {OUT}")
+    write_atomically(current().own_reports / OUT, "\n".join(lines))
+    print(f"wrote {current().own_reports / OUT}")
 
 
 if __name__ == "__main__":

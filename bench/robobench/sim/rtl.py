@@ -35,15 +35,15 @@ from typing import TypeVar
 
 import numpy as np
 
-from robobench.cores import REPOSITORY, hdl_include_dirs, hdl_sources, target_parameters
+from robobench.cores import hdl_include_dirs, hdl_source, hdl_sources, target_parameters
 from robobench.errors import RobobenchError
 from robobench.lock import holding
+from robobench.project import current
 from robobench.sim.ov7670 import DATASHEET, RGB444, SOURCE_HEIGHT, SOURCE_WIDTH, Timing, pixel_bytes
 from robobench.toolchain.environment import tool_environment, verilator_version
 
 HARNESS = Path(__file__).parent / "harness" / "follower_loop.cpp"
-FOLLOWER = REPOSITORY / "cores" / "apps" / "follower" / "follower.v"
-BUILD_ROOT = REPOSITORY / "build" / "closed_loop"
+BUILD_ROOT = "closed_loop"  # in the project's build tree
 TIMING = Timing.small()
 DROPPED_LINE_BYTES = 2
 CLK_HZ = 25_000_000
@@ -66,8 +66,13 @@ def declared_parameters(verilog: Path) -> dict[str, int | None]:
     return {name: _number(value) for name, value in declared}
 
 
+def follower_source() -> Path:
+    """follower.v, the camera apps' one top-level module, as the apps' .core files list it."""
+    return hdl_source(f"fpga-robotics:apps:{APPS[0]}", "follower.v", BOARD_TARGET)
+
+
 def follower_parameters() -> dict[str, int | None]:
-    return declared_parameters(FOLLOWER)
+    return declared_parameters(follower_source())
 
 
 def check_parameters(overrides: Mapping[str, int], verilog: Path) -> None:
@@ -117,7 +122,7 @@ def app_config(app: str, overrides: Mapping[str, int] | None = None, profiled: b
         raise RobobenchError(f"no closed loop for {app!r}; the apps with one are {', '.join(APPS)} and self_balancing")
     declared = target_parameters(f"fpga-robotics:apps:{app}", BOARD_TARGET)
     parameters = {name: int(value["default"]) for name, value in declared.items() if "default" in value}
-    check_parameters(overrides or {}, FOLLOWER)
+    check_parameters(overrides or {}, follower_source())
     parameters.update(LOOP_DEFAULTS)
     parameters.update(overrides or {})
     for name, value in list(parameters.items()):  # a default set by hand is the same model: one build serves both
@@ -224,7 +229,7 @@ def build(spec: ModelSpec) -> Path:
 
 
 def _executable(spec: ModelSpec) -> Path:
-    return BUILD_ROOT / f"{spec.app}-{spec.key()}" / "model"
+    return current().build / BUILD_ROOT / f"{spec.app}-{spec.key()}" / "model"
 
 
 def _profile(spec: ModelSpec, objects: Path, env: Mapping[str, str]) -> None:
