@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 """The regression gate: a run's results against the committed baseline (reports/baseline/results.csv), per the
-rules of reports/baseline/rules.toml. Counts compare exactly, Fmax and run time within a relative band; a metric
+rules of reports/baseline/rules.toml. Counts and Fmax compare exactly (the tools are pinned, their results
+deterministic); run time and memory, which follow the machine's load, are reported and never fail. A metric
 whose tool version differs from the baseline's is reported as incomparable instead of compared. Only the
 builds of the run count (its build list, reports/builds.csv): rows the results table kept from earlier runs
 are "not rebuilt", not compared. A gate that compared nothing fails, unless rules.toml says
@@ -27,16 +28,18 @@ BUILD = ["design", "target", "toolchain"]
 @dataclass(frozen=True)
 class Rule:
     resource: str
-    kind: str = "equal"      # equal | range
+    kind: str = "equal"      # equal | range | report (shown when it changes, never a regression)
     tolerance: float = 0.0   # relative, for range
     floor: float = 0.0       # absolute change that is always noise
     better: str = "lower"    # lower | higher
 
     def judge(self, base: float, new: float) -> str:
-        """same, improved or regression."""
+        """same, improved, regression, or reported (a change of a metric that is shown, not gated)."""
         change = new - base
         if change == 0 or abs(change) <= self.floor:
             return "same"
+        if self.kind == "report":
+            return "reported"
         if self.kind == "range" and base != 0 and abs(change) / abs(base) <= self.tolerance:
             return "same"
         return "improved" if (change < 0) == (self.better == "lower") else "regression"
@@ -51,6 +54,9 @@ class Rules:
 
     def rule_for(self, resource: str) -> Rule:
         return next((r for r in self.rules if fnmatch.fnmatchcase(resource, r.resource)), Rule("*"))
+
+
+KINDS = ("equal", "range", "report")
 
 
 def load_rules(path: Path) -> Rules:
@@ -68,8 +74,8 @@ def load_rules(path: Path) -> Rules:
     if unknown or not isinstance(allow, bool):
         raise RobobenchError(f"{path}: [gate] takes allow_nothing_compared = true or false only")
     for rule in rules:
-        if rule.kind not in ("equal", "range") or rule.better not in ("lower", "higher"):
-            raise RobobenchError(f"{path}: rule for {rule.resource!r}: kind must be equal or range, "
+        if rule.kind not in KINDS or rule.better not in ("lower", "higher"):
+            raise RobobenchError(f"{path}: rule for {rule.resource!r}: kind must be {', '.join(KINDS)}, "
                                  f"better lower or higher")
     return Rules(rules, allow)
 
@@ -93,7 +99,7 @@ def _builds(table: pd.DataFrame) -> set[tuple[str, str, str]]:
     return set(frame.itertuples(index=False, name=None))
 
 
-COMPARED = ("same", "improved", "regression")
+COMPARED = ("same", "improved", "regression", "reported")
 
 
 def compare(current: pd.DataFrame, baseline: pd.DataFrame, rules: Rules,
@@ -125,7 +131,7 @@ def compare(current: pd.DataFrame, baseline: pd.DataFrame, rules: Rules,
 
 
 FAILING = ("regression", "missing")
-SHOWN = ("regression", "missing", "incomparable", "improved", "new")  # the others are counted, not listed
+SHOWN = ("regression", "missing", "incomparable", "improved", "new", "reported")  # the others are counted
 
 
 def nothing_compared(changes: pd.DataFrame) -> str | None:
@@ -159,7 +165,8 @@ def render(changes: pd.DataFrame, rules: Rules, baseline_name: str = "the baseli
     verdict = "FAIL" if failed(changes, rules) else "PASS"
     lines = [f"## Regression gate: {verdict}", "", f"Compared with {baseline_name}.", "",
              ", ".join(f"{counts[s]} {s}" for s in ("regression", "missing", "improved", "incomparable", "new",
-                                                  "same", "not rebuilt", "not run") if counts.get(s, 0)), ""]
+                                                  "reported", "same", "not rebuilt", "not run") if counts.get(s, 0)),
+             ""]
     empty_reason = nothing_compared(changes)
     if empty_reason:
         lines += [f"**{empty_reason}**" + (" (allowed by [gate] allow_nothing_compared)"

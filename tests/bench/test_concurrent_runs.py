@@ -25,9 +25,15 @@ def start(reports: Path) -> subprocess.Popen:
                             cwd=REPOSITORY, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
 
 
+def held_lock():
+    """The build tree's lock file, as a run opens it (build/ may not exist yet in a fresh clone)."""
+    (REPOSITORY / "build").mkdir(exist_ok=True)
+    return open(REPOSITORY / "build" / LOCK_NAME, "a+", encoding="utf-8")
+
+
 def test_a_second_run_waits_and_the_store_keeps_both(tmp_path: Path) -> None:
     reports = tmp_path / "reports"
-    with open(REPOSITORY / "build" / LOCK_NAME, "a+", encoding="utf-8") as held:  # this test is "the first run"
+    with held_lock() as held:  # this test is "the first run"
         fcntl.flock(held, fcntl.LOCK_EX)
         held.seek(0)
         held.truncate()
@@ -50,7 +56,7 @@ def test_a_second_run_waits_and_the_store_keeps_both(tmp_path: Path) -> None:
 def test_a_broken_store_fails_at_once_while_another_run_holds_the_lock(tmp_path: Path) -> None:
     broken = tmp_path / "store.csv"
     broken.write_text("design,x\nd,1\n")
-    with open(REPOSITORY / "build" / LOCK_NAME, "a+", encoding="utf-8") as held:
+    with held_lock() as held:
         fcntl.flock(held, fcntl.LOCK_EX)
         said = subprocess.run([sys.executable, "-m", "robobench.cli", "run", "--core", "pwm", "--reports",
                                str(tmp_path / "reports"), "--store", str(broken)],

@@ -2,8 +2,9 @@
 """The regression gate by injection, through the files and the command line CI uses: the committed baseline
 (reports/baseline/results.csv, a real run) against runs of every kind (the whole matrix, only yosys rows of
 leaf cores, only iCE40 builds, only an imported Diamond report), each with +1 block RAM, +1 % logic and -10 %
-Fmax injected (where the run has the metric): each fails. An improvement and a change inside the Fmax band pass;
-other tool versions are incomparable; a gate that compares nothing fails unless a rule allows it."""
+Fmax injected (where the run has the metric): each fails, and so does any Fmax change. An improvement passes, and
+so do run times and memory, which are reported; other tool versions are incomparable; a gate that compares
+nothing fails unless a rule allows it."""
 
 from __future__ import annotations
 
@@ -135,17 +136,34 @@ def test_a_leaf_core_changed_by_hand_fails(gate) -> None:
     assert status == 1 and f"| regression | pwm | synth_ecp5 | yosys | logic | LUT4 |  | {before} | 999 |" in report
 
 
-def test_improvements_and_noise_pass() -> None:
+def test_improvements_pass_and_times_are_reported_not_gated() -> None:
+    """Fewer LUTs is an improvement; a stage three times slower and using twice the memory (this machine's spread)
+    is listed as reported and does not fail."""
     run = injected(BASELINE, ("follower_1cam", "nextpnr", "TRELLIS_COMB"), "logic")
     run.loc[row_of(run, "follower_1cam", "nextpnr", "TRELLIS_COMB"), "used"] -= 30
-    rows = row_of(run, "follower_1cam", "nextpnr", "$glbnet$cam_pclk")
-    run.loc[rows, "fmax_mhz"] = run.loc[rows, "fmax_mhz"].astype(float) * 0.97  # inside the 5 % band
+    seconds = run.index[(run["design"] == "follower_1cam") & (run["resource"] == "seconds")][:1]
+    memory = run.index[(run["design"] == "follower_1cam") & (run["resource"] == "peak_memory_mb")][:1]
+    run.loc[seconds, "used"] = run.loc[seconds, "used"].astype(float) * 3 + 20
+    run.loc[memory, "used"] = run.loc[memory, "used"].astype(float) * 2 + 100
     changes = regress.compare(run, BASELINE, RULES)
     assert not regress.failed(changes, RULES)
-    assert changes["status"].value_counts().get("improved") == 1
+    counts = changes["status"].value_counts()
+    assert counts.get("improved") == 1 and counts.get("reported") == 2
     report = regress.render(changes, RULES)
     target = run.loc[row_of(run, "follower_1cam", "nextpnr", "TRELLIS_COMB"), "target"].iloc[0]
     assert report.startswith("## Regression gate: PASS") and f"| improved | follower_1cam | {target} |" in report
+    assert report.count("| reported | follower_1cam |") == 2
+
+
+def test_any_fmax_change_counts() -> None:
+    """Fmax is exact: 0.1 % slower fails, 0.1 % faster is an improvement."""
+    rows = row_of(BASELINE, "follower_1cam", "nextpnr", "$glbnet$cam_pclk")
+    for factor, status in ((0.999, "regression"), (1.001, "improved")):
+        run = BASELINE.copy()
+        run.loc[rows, "fmax_mhz"] = run.loc[rows, "fmax_mhz"].astype(float) * factor
+        changes = regress.compare(run, BASELINE, RULES)
+        assert changes["status"].value_counts().get(status) == 1 and regress.failed(changes, RULES) == (
+            status == "regression")
 
 
 def test_other_tool_versions_are_not_compared() -> None:
