@@ -17,7 +17,8 @@ os.environ.update(tool_environment())
 # user's `robobench run --core pwm`, a user library's run), so two of them at once would build the same directory or
 # parse one being written (the README's `robobench parse build/`): one worker runs them all.
 REPOSITORY_BUILDS = {"test_readme.py", "test_cli_parse.py", "test_cli_run.py", "test_cache.py",
-                     "test_concurrent_runs.py", "test_does_not_fit.py", "test_user_library.py", "test_interrupts.py"}
+                     "test_concurrent_runs.py", "test_does_not_fit.py", "test_user_library.py", "test_interrupts.py",
+                     "test_separate_runs.py"}
 
 SIMULATION_TESTS = {"cores", "sim"}  # tests/cores (cocotb, lint) and tests/sim (the closed loop)
 

@@ -14,6 +14,7 @@ import pandas as pd
 
 from robobench.errors import RobobenchError
 from robobench.fileio import write_atomically
+from robobench.project import shown
 from robobench.sim import balance, loop, plots
 from robobench.sim.loop import SceneResult, Summary
 from robobench.sim.rtl import app_config
@@ -92,11 +93,11 @@ def run_self_balancing(args: argparse.Namespace) -> int:
     up = sum(r.stayed_up for r in results)
     if args.json:
         print(json.dumps({"summary": {"scenes": len(results), "stayed_up": up, "success_rate": up / len(results),
-                                      "wall_s": wall}, "plots": [str(p) for p in written]}))
+                                      "wall_s": wall}, "plots": [shown(p) for p in written]}))
     else:
         print(f"self_balancing: stayed up {up} of {len(results)} runs ({100 * up / len(results):.0f} %) for "
               f"{seconds:g} s; {sum(r.simulated_s for r in results):.1f} simulated s in {wall:.1f} s")
-        print(f"wrote {', '.join(str(p) for p in written)}")
+        print(f"wrote {', '.join(shown(p) for p in written)}")
     return 0
 
 
@@ -148,7 +149,8 @@ def run_sweep(args: argparse.Namespace) -> int:
     csv = args.out / f"{name}.csv"
     write_atomically(csv, table.to_csv(index=False))
     written = [csv, *plots.sweep(args.app, table, list(axes), args.out, name)]
-    print(json.dumps({"plots": [str(p) for p in written]}) if args.json else f"wrote {', '.join(map(str, written))}")
+    names = [shown(p) for p in written]
+    print(json.dumps({"plots": names}) if args.json else f"wrote {', '.join(names)}")
     return 0
 
 
@@ -182,9 +184,9 @@ def run(args: argparse.Namespace) -> int:
         written.append(plots.animation(config, results[0], args.video))
     if args.json:
         print(json.dumps({"summary": asdict(summary), "reach_m": loop.reach_distance(config),
-                          "plots": [str(p) for p in written]}))
+                          "plots": [shown(p) for p in written]}))
     else:
         for line in summary_lines(args.app, summary, loop.reach_distance(config), args.jobs):
             print(line)
-        print(f"wrote {', '.join(str(p) for p in written)}", file=sys.stdout)
+        print(f"wrote {', '.join(shown(p) for p in written)}", file=sys.stdout)
     return 0
