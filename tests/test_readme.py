@@ -96,11 +96,21 @@ def parse_build(tmp_path: Path) -> None:
     assert "| yosys | 0.70 | iCE40HX4K-TQ144 | logic | SB_LUT4 |" in done.stdout
 
 
-def import_diamond(tmp_path: Path) -> None:
-    store = tmp_path / "store.csv"  # the README's line writes the committed store; this one a copy's
-    done = succeeds(f".venv/bin/robobench import {MRP} --design follower_1cam --store {store}")
+def import_refused(_: Path) -> None:
+    """The README's import of another design's Diamond report: refused, both sides named, nothing written."""
+    done = shell(f".venv/bin/robobench import {MRP} --design follower_1cam")
+    assert done.returncode == 2, done.stdout + done.stderr
+    assert done.stderr.startswith("robobench: not imported: the reports' top module is top, and ulx3s_diamond builds "
+                                  "follower_1cam with top follower"), done.stderr
+
+
+def import_forced(tmp_path: Path) -> None:
+    reports = tmp_path / "forced"  # the README's line writes build/forced; this one the test's directory
+    done = succeeds(f".venv/bin/robobench import {MRP} --design follower_1cam --force --reports {reports}")
     assert "(diamond, target ulx3s_diamond)" in done.stdout and "Table 2" in done.stdout
-    assert store.is_file()
+    succeeds(f".venv/bin/robobench tables --reports {reports}")
+    assert "imported with --force, though the reports' top module is top" in (reports / "tables" / "table2.md"
+                                                                             ).read_text()
 
 
 def env_exports(_: Path) -> None:
@@ -180,7 +190,8 @@ COMMANDS: dict[str, Callable[[Path], None]] = {
     ".venv/bin/robobench parse tests/fixtures/reports/diamond": parse_fixtures,
     f".venv/bin/robobench parse {MRP} --json": parse_json,
     ".venv/bin/robobench parse build/ --device iCE40HX4K-TQ144": parse_build,
-    f".venv/bin/robobench import {MRP} --design follower_1cam": import_diamond,
+    f".venv/bin/robobench import {MRP} --design follower_1cam": import_refused,
+    f".venv/bin/robobench import {MRP} --design follower_1cam --force --reports build/forced": import_forced,
     'eval "$(.venv/bin/robobench env)"': env_exports,
     ".venv/bin/fusesoc run --target ulx3s fpga-robotics:demo:pwm_leds":
         built(".venv/bin/fusesoc run --target ulx3s fpga-robotics:demo:pwm_leds", DEMO / "ulx3s", "*.bit",

@@ -208,7 +208,7 @@ def command_import(args: argparse.Namespace, project: Project) -> int:
     if result.errors:
         _print_lines([*result.errors, "robobench: nothing imported"])
         return 2
-    plan = imports.plan(result.records, args.design, args.toolchain, args.target)
+    plan = imports.plan(result.records, args.design, args.toolchain, args.target, result.tops, args.force)
     _print_lines(plan.notes)
     rows = plan.rows(provenance())
     store = args.store or project.store
@@ -323,6 +323,9 @@ def parser() -> argparse.ArgumentParser:
     importing.add_argument("--toolchain", help="diamond, vivado, quartus, ... (default: the reports' own tool)")
     importing.add_argument("--target", help="the target, e.g. nexys4ddr (default: the design's one target of "
                                             "that toolchain whose part is the report's)")
+    importing.add_argument("--force", action="store_true",
+                           help="record reports whose top module, part or tool is not the target's (refused "
+                                "otherwise); every table that shows them marks them")
     importing.set_defaults(func=command_import)
 
     goals = commands.add_parser("goals", parents=[results, reports],

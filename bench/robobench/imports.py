@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import pandas as pd
 
 from robobench import matrix
+from robobench.cores import get_core, target_flags
 from robobench.errors import RobobenchError
 from robobench.flows import toolchain_of_tool
 from robobench.records import Record
@@ -28,6 +29,7 @@ class ImportPlan:
     toolchain: str
     target: str | None
     notes: list[str] = field(default_factory=list)
+    forced: str | None = None  # what the reports say that the matrix does not, recorded anyway (--force)
 
     @property
     def where(self) -> str:
@@ -42,10 +44,16 @@ class ImportPlan:
                 "--columns file maps).")
 
     def rows(self, shared: dict[str, object]) -> pd.DataFrame:
-        return records_table(self.records, self.design, self.target, self.toolchain, shared)
+        return records_table(self.records, self.design, self.target, self.toolchain, {**shared, "forced": self.forced})
 
 
-def plan(records: list[Record], design: str, toolchain: str | None, target: str | None) -> ImportPlan:
+def plan(records: list[Record], design: str, toolchain: str | None, target: str | None,
+         tops: dict[str, str] | None = None, force: bool = False) -> ImportPlan:
+    """Where the reports go: the design, its toolchain and target. What the reports say of themselves is checked
+    against the matrix: their tool against the target's toolchain, their part against its part, the top-level
+    module they name (``tops``: report -> module) against its toplevel. A mismatch is refused with both sides named,
+    unless ``force``: the rows are then recorded with the mismatch in their ``forced`` column, which every table
+    that shows them marks."""
     entries = matrix.matrix()
     designs = sorted({e.design for e in entries})
     if design not in designs:
@@ -64,14 +72,15 @@ def plan(records: list[Record], design: str, toolchain: str | None, target: str 
     ours = [e for e in entries if e.design == design]
     parts = sorted({r.device for r in records if r.device})
     notes: list[str] = []
+    mismatches: list[str] = []
     if target is not None:
         chosen = next((e for e in ours if e.target == target), None)
         if chosen is None:
             raise RobobenchError(f"--target {target}: {design} has no such target; its targets are "
                                  f"{', '.join(sorted(e.target for e in ours))}")
         if chosen.toolchain != toolchain:
-            raise RobobenchError(f"--target {target} builds {design} with {chosen.toolchain}, and these are "
-                                 f"{toolchain} reports")
+            mismatches.append(f"--target {target} builds {design} with {chosen.toolchain}, and these are "
+                              f"{toolchain} reports ({', '.join(tools)})")
     else:
         candidates = [e for e in ours if e.toolchain == toolchain]
         if len(candidates) > 1:
@@ -91,9 +100,30 @@ def plan(records: list[Record], design: str, toolchain: str | None, target: str 
                                  f"({', '.join(e.target for e in candidates)}): name one with --target")
         chosen = candidates[0] if candidates else None
         if chosen is None:
-            notes.append(f"no target of {design} builds with {toolchain}: recorded without a target")
+            mismatches.append(f"{design} has no target built with {toolchain} (its targets: "
+                              f"{', '.join(sorted(f'{e.target} ({e.toolchain})' for e in ours))})")
     if chosen is not None and chosen.part and parts and any(device_key(p)[0] != device_key(chosen.part)[0]
                                                             for p in parts):
-        notes.append(f"the reports' part {', '.join(parts)} is not {chosen.target}'s {chosen.part}: recorded "
-                     f"with the reports' own part, percentages of its capacity")
-    return ImportPlan(records, design, toolchain, chosen.target if chosen else None, notes)
+        mismatches.append(f"the reports' part is {', '.join(parts)}, and {chosen.target} builds for "
+                          f"{chosen.part}")
+    if chosen is not None and tops:
+        expected = toplevels(chosen)
+        named = sorted({top for top in tops.values() if top.lower() not in {t.lower() for t in expected}})
+        if named:
+            mismatches.append(f"the reports' top module is {', '.join(named)}, and {chosen.target} builds "
+                              f"{design} with top {' or '.join(expected)}")
+    elif chosen is not None:
+        notes.append("the reports name no top-level module: not checked against the target's")
+    if mismatches and not force:
+        raise RobobenchError("not imported: " + "; ".join(mismatches) + " (--force records it anyway, marked in "
+                             "every table that shows it)")
+    notes += [f"recorded with --force: {mismatch}" for mismatch in mismatches]
+    return ImportPlan(records, design, toolchain, chosen.target if chosen else None, notes,
+                      "; ".join(mismatches) or None)
+
+
+def toplevels(entry: matrix.MatrixEntry) -> list[str]:
+    """The top-level module(s) a target builds, as fusesoc resolves them."""
+    core = get_core(entry.vlnv)
+    top = core.get_toplevel(target_flags(core, entry.target))
+    return [str(t) for t in (top if isinstance(top, list) else str(top).split())]

@@ -40,8 +40,9 @@ _KIND_OF_ANNOTATION = {"float | None": NUMBER, "bool | None": FLAG}
 # A record's fields keep the types the Record dataclass declares; the key and the provenance are text.
 _RECORD = {f.name: _KIND_OF_ANNOTATION.get(str(f.type), TEXT) for f in fields(Record)}
 _KEY = {"design": TEXT, "target": TEXT, "device": TEXT, "family": TEXT, "toolchain": TEXT}
+# forced: an import recorded with --force, and what its reports said that the matrix does not (blank otherwise).
 _PROVENANCE = {"yosys_backend": TEXT, "seed": TEXT, "git_commit": TEXT, "git_dirty": FLAG, "run_date": TEXT,
-               "host": TEXT}
+               "host": TEXT, "forced": TEXT}
 
 RESULTS = Schema("a results table (robobench run, merge or import)", {**_KEY, **_RECORD, **_PROVENANCE},
                  ("design", "target", "toolchain", "tool", "tool_version", "resource", "native_name", "used",

@@ -265,6 +265,7 @@ def long_table(results: pd.DataFrame, spec: TableSpec, published: pd.DataFrame,
                 built = results[(results["design"] == column.design) & (results["target"] == column.target)
                                 & (results["toolchain"] == source.toolchain)]
                 devices = sorted(set(built["device"].dropna())) if len(built) else []
+                forced = sorted(set(built.reindex(columns=["forced"])["forced"].dropna())) if len(built) else []
                 for resource in spec.rows:
                     reader = resource.reader(source.toolchain)
                     ours = reader(built) if len(built) and reader else None
@@ -282,6 +283,7 @@ def long_table(results: pd.DataFrame, spec: TableSpec, published: pd.DataFrame,
                         "configuration": source.configuration, "toolchain": source.toolchain,
                         "design": column.design, "target": column.target,
                         "device": devices[0] if len(devices) == 1 else ", ".join(devices) or None,
+                        "forced": "; ".join(forced) or None,
                         "used": ours[0] if ours else None, "percent": ours[1] if ours else None,
                         "missing": missing, "published_used": their_used,
                         "published_percent": float(theirs["percent"].iloc[0]) if len(theirs) else None,
@@ -351,6 +353,8 @@ def _cells(table: pd.DataFrame, spec: TableSpec, fmt: str, checks: list[str], pa
         if blank(row["used"]):  # a build that ran but whose reports lack the resource is built: a dash
             return f"{'—' if row['missing'] == UNREPORTED else 'not built'} ({mark(row['missing'])})"
         text = count_text(row["used"], row["percent"], fmt)
+        if not blank(row.get("forced")):
+            text += f" ({mark('imported with --force, though ' + str(row['forced']))})"
         part = parts.get(row["board"])
         if not blank(row["device"]) and part and not same_part(str(row["device"]).split(", ")[0], part):
             other = f"measured on {row['device']}, not the {part} of this table: its percentages are of that part"

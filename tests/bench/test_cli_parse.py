@@ -62,7 +62,7 @@ def test_import_adds_named_records_to_the_store(tmp_path: Path, fixture_text) ->
     report = str(FIXTURES / "vivado" / "vivado2025.2_xc7a100t_utilization_placed.rpt")
     for _ in range(2):
         said = robobench("import", report, "--design", "follower_1cam", "--toolchain", "vivado",
-                         "--target", "nexys4ddr", "--store", str(store))
+                         "--target", "nexys4ddr", "--store", str(store), "--force")  # another design's report
         assert said.returncode == 0, said.stderr
     table = load(store)
     luts = table[table["native_name"] == "Slice LUTs"]
@@ -149,7 +149,17 @@ VIVADO_UTIL = FIXTURES / "vivado" / "vivado2025.2_xc7a100t_utilization_placed.rp
     ([str(DIAMOND_MRP), "--design", "follower_1cam", "--toolchain", "vivado"],
      "robobench: --toolchain vivado: the reports are diamond's, the diamond toolchain"),
     ([str(DIAMOND_MRP), "--design", "follower_1cam", "--target", "nexys4ddr"],
-     "robobench: --target nexys4ddr builds follower_1cam with vivado, and these are diamond reports"),
+     "robobench: not imported: --target nexys4ddr builds follower_1cam with vivado, and these are diamond reports "
+     "(diamond); the reports' part is LFE5U-85F-6BG381C, and nexys4ddr builds for xc7a100tcsg324-1; the reports' top "
+     "module is top, and nexys4ddr builds follower_1cam with top follower (--force records it anyway"),
+    ([str(DIAMOND_MRP), "--design", "follower_1cam"],
+     "robobench: not imported: the reports' top module is top, and ulx3s_diamond builds follower_1cam with top "
+     "follower (--force"),
+    ([str(FIXTURES / "diamond" / "diamond3.14_lcmxo2-4000hc_sdram_controller_impl1.mrp"), "--design",
+      "follower_1cam"], "robobench: not imported: the reports' part is LCMXO2-4000HC-4BG256C, and ulx3s_diamond "
+                        "builds for LFE5U-85F-6BG381C; the reports' top module is sdram_controller"),
+    ([str(DIAMOND_MRP), "--design", "pwm"], "robobench: not imported: pwm has no target built with diamond (its "
+                                            "targets: synth_ecp5 (yosys+nextpnr), synth_ice40 (yosys+nextpnr))"),
     ([str(DIAMOND_MRP), "--design", "follower_1cam", "--target", "nosuch"],
      "robobench: --target nosuch: follower_1cam has no such target; its targets are "),
 ])
@@ -161,14 +171,38 @@ def test_import_refuses_names_that_do_not_fit(arguments: list[str], message: str
 
 def test_import_finds_the_target_and_says_where_it_shows(tmp_path: Path) -> None:
     store = tmp_path / "store.csv"
-    said = robobench("import", str(DIAMOND_MRP), "--design", "follower_1cam", "--store", str(store))
+    said = robobench("import", str(DIAMOND_MRP), "--design", "follower_1cam", "--store", str(store), "--force")
     assert said.returncode == 0, said.stderr
     assert "(diamond, target ulx3s_diamond)" in said.stdout
     assert "They fill Table 2's follower_1cam column (ULX3S)" in said.stdout
-    said = robobench("import", str(VIVADO_UTIL), "--design", "tracker_3cam", "--store", str(store))
+    said = robobench("import", str(VIVADO_UTIL), "--design", "tracker_3cam", "--store", str(store), "--force")
     assert said.returncode == 0, said.stderr
     assert "(vivado, target nexys4ddr)" in said.stdout, "of two Vivado targets, the one of the report's part"
     assert "They fill Table 3's tracker_3cam column (Nexys4 DDR)" in said.stdout
     table = pd.read_csv(store)
     assert set(zip(table["design"], table["target"], table["toolchain"], strict=True)) == {
         ("follower_1cam", "ulx3s_diamond", "diamond"), ("tracker_3cam", "nexys4ddr", "vivado")}
+
+
+def test_a_forced_import_is_marked_in_the_table_it_fills(tmp_path: Path) -> None:
+    reports = tmp_path / "reports"
+    said = robobench("import", str(DIAMOND_MRP), "--design", "follower_1cam", "--reports", str(reports), "--force")
+    assert said.returncode == 0, said.stderr
+    assert "recorded with --force: the reports' top module is top, and ulx3s_diamond builds follower_1cam with top " \
+           "follower" in said.stderr
+    assert robobench("tables", "--reports", str(reports)).returncode == 0
+    table = (reports / "tables" / "table2.md").read_text()
+    lines = table.splitlines()
+    slices = lines[lines.index(next(line for line in lines if line.startswith("| Logic Slice"))) + 1]
+    assert slices.startswith("|  | this library | 1681 (4.02 %) (b) | not built (a) |"), slices
+    assert "- (b) imported with --force, though the reports' top module is top, and ulx3s_diamond builds " \
+           "follower_1cam with top follower" in table
+
+
+def test_a_build_directory_of_the_design_imports_without_force(led_demo_build, tmp_path: Path) -> None:
+    """Reports of the design itself (its build directory, as another machine's open-flow run leaves it) pass every
+    check: its top module, part and tools are the target's."""
+    said = robobench("import", str(led_demo_build.spec.directory), "--design", "pwm_leds", "--target", "ulx3s",
+                     "--store", str(tmp_path / "store.csv"))
+    assert said.returncode == 0 and "(yosys+nextpnr, target ulx3s)" in said.stdout, said.stderr
+    assert "force" not in said.stderr

@@ -9,6 +9,7 @@ returns its records or raises :class:`ParseError` (``unknown report`` when no re
 from __future__ import annotations
 
 import contextlib
+import json
 import re
 import warnings
 from collections.abc import Callable, Iterable, Iterator, Sequence
@@ -29,40 +30,69 @@ class Reader:
     name: str
     claims: Callable[[str, str], bool]  # (file name, head of the text) -> is it mine?
     parse: Callable[[str, str], list[Record]]
+    top: Callable[[str], str | None] = lambda _text: None  # the top-level module the report says it is of
 
 
 def _json_with(key: str) -> Callable[[str, str], bool]:
     return lambda name, head: head.lstrip().startswith("{") and f'"{key}"' in head
 
 
+def _named(pattern: str) -> Callable[[str], str | None]:
+    """The top module as the report names it in the line ``pattern`` matches (its first group; the last such line,
+    as yosys names the top again after each hierarchy pass)."""
+    compiled = re.compile(pattern, re.M)
+    return lambda text: (found[-1] if (found := compiled.findall(text)) else None)
+
+
+def _json_top(text: str) -> str | None:
+    """The one module of a flattened netlist or stat JSON (yosys' ``\\top``), None where there are several."""
+    try:
+        modules = json.loads(text).get("modules")
+    except (ValueError, AttributeError):
+        return None
+    return next(iter(modules)).lstrip("\\") if isinstance(modules, dict) and len(modules) == 1 else None
+
+
+LATTICE_TOP = r"^\s*(?:Lattice Mapping Report File for Design Module '([^']+)'|Design(?: name)?:\s+(\S+))"
+
+
+def _lattice_top(text: str) -> str | None:
+    found = re.search(LATTICE_TOP, text, re.M)
+    return (found.group(1) or found.group(2)) if found else None
+
+
 READERS = [
     Reader("yosys stat JSON", lambda n, h: _json_with("modules")(n, h) and '"creator": "Yosys' in h,
-           yosys.parse_stat_json),
+           yosys.parse_stat_json, _json_top),
     # nextpnr writes its keys sorted: a long "critical_paths" can push "utilization" past the head.
     Reader("nextpnr report JSON", lambda n, h: _json_with("utilization")(n, h) or h.startswith('{"critical_paths"'),
            nextpnr.parse_report_json),
     Reader("nextpnr routed netlist", lambda n, h: _json_with("modules")(n, h)
-           and '"creator": "Next Generation Place and Route' in h, nextpnr.parse_routed_netlist),
+           and '"creator": "Next Generation Place and Route' in h, nextpnr.parse_routed_netlist, _json_top),
     Reader("yosys log", lambda n, h: bool(re.search(r"^\s*\|\s+yosys -- Yosys Open SYnthesis Suite|"
                                                     r"^-- (?:Running command|Executing script)|"
                                                     r"^\d+\. Executing .* frontend|"
                                                     r"^\d+(?:\.\d+)*\. Printing statistics\.$", h, re.M)),
-           yosys.parse_log),
+           yosys.parse_log, _named(r"^Top module:\s+\\?(\S+)")),
     Reader("nextpnr log", lambda n, h: h.startswith("Info: ") or "\nInfo: Logic utilisation before packing" in h,
            nextpnr.parse_log),
-    Reader("Lattice map report", lambda n, h: "Lattice Mapping Report File" in h, lattice.parse_map_report),
-    Reader("Lattice place-and-route report", lambda n, h: "PAR: Place And Route" in h, lattice.parse_par_report),
+    Reader("Lattice map report", lambda n, h: "Lattice Mapping Report File" in h, lattice.parse_map_report,
+           _lattice_top),
+    Reader("Lattice place-and-route report", lambda n, h: "PAR: Place And Route" in h, lattice.parse_par_report,
+           _lattice_top),
     Reader("Lattice timing report", lambda n, h: "Lattice TRACE Report" in h or "Lattice Timing Report" in h,
-           lattice.parse_trace_report),
-    Reader("ISE map report", lambda n, h: ise.TITLE in h[:300], ise.parse_map_report),
+           lattice.parse_trace_report, _lattice_top),
+    Reader("ISE map report", lambda n, h: ise.TITLE in h[:300], ise.parse_map_report,
+           _named(rf"{ise.TITLE} '([^']+)'")),
     Reader("ISE timing report", lambda n, h: bool(re.search(r"^Release \d+\.\d+ Trace\b", h[:300], re.M)),
            ise.parse_trace_report),
     Reader("Vivado utilization", lambda n, h: "| Tool Version : Vivado" in h and "Utilization Design Information" in h,
-           vivado.parse_utilization),
+           vivado.parse_utilization, _named(r"^\|\s*Design\s*:\s*(\S+)")),
     Reader("Vivado timing summary", lambda n, h: "Tool Version" in h and "report_timing_summary" in h,
-           vivado.parse_timing_summary),
+           vivado.parse_timing_summary, _named(r"^\|\s*Design\s*:\s*(\S+)")),
     Reader("Quartus fitter summary", lambda n, h: h.startswith("Fitter Status :") or h.startswith("Flow report for")
-           or h.startswith("Fitter report for"), quartus.parse_fit_summary),
+           or h.startswith("Fitter report for"), quartus.parse_fit_summary,
+           _named(r"^;?\s*Top-level Entity Name\s*[:;]\s*([^\s;]+)")),
     Reader("Quartus timing report", lambda n, h: "Timing Analyzer report for" in h[:200] or
            "TimeQuest Timing Analyzer report for" in h[:200], quartus.parse_timing_report),
     Reader("GOWIN EDA place-and-route report", lambda n, h: "Gowin Semiconductor Corporation" in h[:200]
@@ -103,6 +133,11 @@ NOT_REPORTS = [
 
 
 def parse_text(text: str, path: str) -> list[Record]:
+    return _parsed(text, path)[0]
+
+
+def _parsed(text: str, path: str) -> tuple[list[Record], str | None]:
+    """The records of a report's text and the top-level module it names (None where it names none)."""
     head = text[:HEAD].lstrip("\ufeff")
     known = next((what for test, what in NOT_REPORTS if test(head)), None)
     if known:  # before the readers: such a log quotes a tool's output, which a reader would claim
@@ -112,18 +147,22 @@ def parse_text(text: str, path: str) -> list[Record]:
         first = next((line.strip() for line in text.splitlines() if line.strip()), "")
         raise UnknownReport(path, 1, "a known report (yosys, nextpnr, Diamond, Radiant, Vivado, ISE, Quartus, GOWIN, "
                                      "icetime)", f"unknown report starting {first[:40]!r}")
-    return reader.parse(text, path)
+    return reader.parse(text, path), reader.top(text)
 
 
 def parse_file(path: Path) -> list[Record]:
     """The records of one report; its notes (:class:`ReportNote`) are warnings (:func:`noting` collects them)."""
+    return _parsed_file(path)[0]
+
+
+def _parsed_file(path: Path) -> tuple[list[Record], str | None]:
     try:
         text = read_text(path)
     except FileNotFoundError:
         raise RobobenchError(f"{path}: no such file or directory") from None
     except OSError as error:
         raise RobobenchError(f"{path}: cannot be read: {error.strerror or error}") from None
-    return parse_text(text, str(path))
+    return _parsed(text, str(path))
 
 
 @contextlib.contextmanager
@@ -139,12 +178,13 @@ def noting(notes: list[str]) -> Iterator[None]:
 
 @dataclass
 class Parsed:
-    """The records of the reports under some paths, an error line per file that did not parse, and notes (files
-    passed over, a --device not applied) that are not errors."""
+    """The records of the reports under some paths, an error line per file that did not parse, notes (files
+    passed over, a --device not applied) that are not errors, and the top-level module each report names."""
 
     records: list[Record] = field(default_factory=list)
     errors: list[str] = field(default_factory=list)
     notes: list[str] = field(default_factory=list)
+    tops: dict[str, str] = field(default_factory=dict)  # report (as its records name it) -> its top module
 
 
 def _with_part(records: list[Record], part: str, path: Path) -> tuple[list[Record], str | None]:
@@ -191,6 +231,9 @@ def parse_paths(paths: Sequence[Path], device: str | None = None) -> Parsed:
             except RobobenchError as error:
                 result.errors.append(str(error))
                 continue
+            stat = directory / builddir.STAT_JSON
+            if stat.is_file() and (top := _json_top(read_text(stat))):
+                result.tops[str(directory)] = top
             if device:
                 with noting(result.notes):
                     found, note = _with_part(found, device, directory)
@@ -202,7 +245,9 @@ def parse_paths(paths: Sequence[Path], device: str | None = None) -> Parsed:
                 continue
             try:
                 with noting(result.notes):
-                    found = parse_file(path)
+                    found, top = _parsed_file(path)
+                if top:
+                    result.tops[str(path)] = top
             except UnknownReport as error:
                 if walked:
                     passed_over.append(path)
