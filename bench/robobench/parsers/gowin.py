@@ -51,9 +51,18 @@ def parse_pnr_report(text: str, path: str) -> list[Record]:
     if start is None:
         raise ParseError(path, len(lines), f"the {SUMMARY!r}", "end of file")
     records = _summary_rows(lines, start, path, maker)
-    # From 1.9.9 the PLLs are counted here, no longer in the Resource Usage Summary.
+    # From 1.9.9 the PLLs are counted here, no longer in the Resource Usage Summary: a report of 1.9.9 on without
+    # it was cut after the resources.
     clocks = next((i for i, line in enumerate(lines) if line.strip() == CLOCK_SUMMARY), None)
+    if clocks is None and version and _release(version.group(1)) >= (1, 9, 9):
+        raise ParseError(path, len(lines), f"the {CLOCK_SUMMARY!r} after the resources (GOWIN EDA 1.9.9 on counts "
+                         "its PLLs there)", "end of file")
     return records + (_summary_rows(lines, clocks, path, maker) if clocks is not None else [])
+
+
+def _release(version: str) -> tuple[int, ...]:
+    """``1.9.12.01`` as (1, 9, 12, 1), to compare releases."""
+    return tuple(int(part) for part in re.findall(r"\d+", version))
 
 
 def _summary_rows(lines: list[str], start: int, path: str, maker: RecordMaker) -> list[Record]:

@@ -58,14 +58,39 @@ def _summary_pairs(lines: list[str], path: str) -> list[tuple[int, int, str, str
     return pairs
 
 
+# A fitter summary lists a family's resources in a fixed order and ends with its clocking: the PLLs everywhere, and
+# after them the DLLs of a Cyclone V or Arria V and the user flash of a MAX 10, then the ADC of a MAX 10 with one (its
+# part's feature letter A or F, as 10M08SA: Intel's MAX 10 overview). A summary without its last line was cut (a
+# ``.fit.summary`` has no closing rule to show it).
+LAST_LINES = {"Cyclone V": "Total DLLs", "Arria V": "Total DLLs", "MAX 10": "UFM blocks"}
+MAX10_WITH_ADC = re.compile(r"^10M\d+[SD][AF]")
+PLL_LINE = re.compile(r"\bPLLs?\b")
+
+
+def _require_summary_end(pairs: list[tuple[int, int, str, str]], fields: dict[str, str], lines: list[str],
+                         path: str) -> None:
+    keys = [key for _, _, key, _ in pairs]
+    if not any(PLL_LINE.search(key) for key in keys):
+        raise ParseError(path, len(lines), "the summary's PLL line (every fitter summary counts its PLLs near its "
+                         "end: the file was cut)", f"the summary ending at {keys[-1]!r}")
+    family = fields["Family"]
+    last = "ADC blocks" if family == "MAX 10" and MAX10_WITH_ADC.match(fields["Device"]) else LAST_LINES.get(family)
+    if last and last not in keys:
+        raise ParseError(path, len(lines), f"the summary's {last!r} line (a {family} summary ends with it: the file "
+                         "was cut)", f"the summary ending at {keys[-1]!r}")
+
+
 def parse_fit_summary(text: str, path: str) -> list[Record]:
     """The fitter summary: ``.fit.summary``, or the summary table of a ``.fit.rpt`` / ``.flow.rpt``."""
     require_complete(text, path)
     lines = report_lines(text)
+    _require_listed(lines, path, lambda title: title in ("Fitter Summary", "Flow Summary",
+                                                         "Fitter Resource Usage Summary"))
     pairs = _summary_pairs(lines, path)
     fields = {key: value for _, _, key, value in pairs}
     if "Device" not in fields or "Family" not in fields:
         raise ParseError(path, 1, "'Family' and 'Device' in the fitter summary", "none")
+    _require_summary_end(pairs, fields, lines, path)
     version_key = next((k for k in fields if k.endswith("Version")), None)
     version = VERSION.match(fields[version_key]) if version_key else None
     status = next((fields[k] for k in ("Fitter Status", "Flow Status") if k in fields), "")

@@ -158,18 +158,19 @@ COLUMN_RULE = re.compile(r"-+")
 FLOAT = re.compile(r"^-?\d+\.\d+$")
 
 
-def _section(lines: list[str], title: str) -> tuple[int, list[str]] | None:
+def _section(lines: list[str], title: str, path: str) -> tuple[int, list[str]] | None:
     """(index of its first line, body) of a timing-summary section: after its boxed ``| Title`` header, up to the
-    next box; None when the report has no such section."""
+    next box; None when the report has no such section. A section the file ends in was cut: every section of a
+    whole report is followed by another (the report ends with its Timing Details)."""
     start = next((i for i, line in enumerate(lines) if line.strip() == f"| {title}"), None)
     if start is None:
         return None
     body = []
     for line in lines[start + 3:]:
         if SECTION_RULE.match(line):
-            break
+            return start + 3, body
         body.append(line)
-    return start + 3, body
+    raise ParseError(path, len(lines), f"the end of the {title!r} section (the next section's box)", "end of file")
 
 
 Row = tuple[int, dict[str, str]]  # (line number, {column: cell})
@@ -217,14 +218,14 @@ def parse_timing_summary(text: str, path: str) -> list[Record]:
     version = VERSION.search(fields.get("Tool Version", ""))
     date = iso_date(fields["Date"]) if "Date" in fields else None
     maker = RecordMaker(path, "vivado", version.group(1) if version else None, fields.get("Device"), VIVADO, date)
-    summary = _section(lines, "Clock Summary")
+    summary = _section(lines, "Clock Summary", path)
     if summary is None:
         raise ParseError(path, len(lines), "a '| Clock Summary' section", "end of file")
     clocks = {m.group("clock"): (float(m.group("period")), float(m.group("frequency")))
               for m in map(CLOCK_ROW.match, summary[1]) if m}
     if not clocks:
         return []
-    intra = _section(lines, "Intra Clock Table")
+    intra = _section(lines, "Intra Clock Table", path)
     if intra is None:
         raise ParseError(path, len(lines), "an '| Intra Clock Table' section after the clocks", "end of file")
     names, rows = _columns(path, *intra, "Intra Clock Table")
