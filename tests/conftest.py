@@ -18,7 +18,7 @@ os.environ.update(tool_environment())
 # parse one being written (the README's `robobench parse build/`): one worker runs them all.
 REPOSITORY_BUILDS = {"test_readme.py", "test_cli_parse.py", "test_cli_run.py", "test_cache.py",
                      "test_concurrent_runs.py", "test_does_not_fit.py", "test_user_library.py", "test_interrupts.py",
-                     "test_separate_runs.py"}
+                     "test_separate_runs.py", "test_filtered_run.py", "test_bad_input.py"}
 
 SIMULATION_TESTS = {"cores", "sim"}  # tests/cores (cocotb, lint) and tests/sim (the closed loop)
 

@@ -108,3 +108,16 @@ def test_every_source_carries_its_licence() -> None:
     assert unlicensed == []
     cores = [f for f in tracked if f.endswith(".core")]
     assert [f for f in cores if "\nlicense: MIT\n" not in (REPOSITORY / f).read_text()] == []
+
+
+def test_committed_outputs_name_no_path_of_this_machine() -> None:
+    """What robobench writes and the project commits names files relative to the project: an absolute path says
+    where someone's disk is, and a clone elsewhere would show it as a change."""
+    tracked = subprocess.run(["git", "ls-files", "reports", "docs", "README.md", "cores/README.md"], cwd=REPOSITORY,
+                             capture_output=True, text=True, check=True).stdout.split()
+    machine = re.compile(rf"{re.escape(str(REPOSITORY))}/|(?<![\w.~])/(?:home|tmp|root|work|Users)/\w")
+    named = [f"{name}:{number}" for name in tracked if (REPOSITORY / name).suffix in (".csv", ".md", ".html", ".svg",
+                                                                                     ".tex", ".toml", ".txt")
+             for number, line in enumerate((REPOSITORY / name).read_text(errors="replace").splitlines(), start=1)
+             if machine.search(line)]
+    assert not named, f"absolute paths in {', '.join(named[:5])}"

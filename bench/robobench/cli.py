@@ -238,6 +238,22 @@ def _number(kind: type, least: float, what: str) -> Callable[[str], float]:
     return convert
 
 
+def _path(kind: str) -> Callable[[str], Path]:
+    """A path option's value: never empty; a file (``kind`` "file") is not a directory, a directory not a file."""
+    def convert(text: str) -> Path:
+        path = Path(text)
+        if not text:
+            raise argparse.ArgumentTypeError(f"expected a {kind}, found an empty path")
+        if kind == "file" and path.is_dir():
+            raise argparse.ArgumentTypeError(f"expected a file, found the directory {text}")
+        if kind == "directory" and path.exists() and not path.is_dir():
+            raise argparse.ArgumentTypeError(f"expected a directory, found the file {text}")
+        return path
+    convert.__name__ = f"{kind} path"
+    return convert
+
+
+FILE, DIRECTORY, ANY_PATH = _path("file"), _path("directory"), _path("path")
 POSITIVE_INT = _number(int, 1, "a whole number of at least 1")
 POSITIVE = _number(float, 1e-9, "a number above 0")
 NATURAL = _number(int, 0, "a whole number of at least 0")
@@ -246,7 +262,7 @@ NATURAL = _number(int, 0, "a whole number of at least 0")
 def parser() -> argparse.ArgumentParser:
     top = Parser(prog="robobench", description=__doc__.split("\n\n")[0].replace("\n", " "))
     top.add_argument("--version", action="version", version=f"robobench {metadata.version('fpga-robotics')}")
-    top.add_argument("--project", type=Path, metavar="DIR",
+    top.add_argument("--project", type=DIRECTORY, metavar="DIR",
                      help="the FuseSoC project to act on (default: the nearest directory upward from here that holds "
                           "a fusesoc.conf; a DIR without one is its own core library)")
     commands = top.add_subparsers(dest="command", required=True, metavar="COMMAND")
@@ -254,25 +270,25 @@ def parser() -> argparse.ArgumentParser:
     # Options several commands share, declared once. Where a command reads and writes is the project's and its
     # reports directory's (robobench.project): every default below is a file of the --reports directory.
     reports = Parser(add_help=False)
-    reports.add_argument("--reports", type=Path, metavar="DIR",
+    reports.add_argument("--reports", type=DIRECTORY, metavar="DIR",
                          help="the reports directory it reads and writes: results.csv and .md, builds.csv, goals.md, "
                               "tables/, plots/, report.html, store.csv, baseline/ (default: the project's reports/)")
     store = Parser(add_help=False)
-    store.add_argument("--store", type=Path, metavar="CSV",
+    store.add_argument("--store", type=FILE, metavar="CSV",
                        help="the results store (default: store.csv of the reports directory)")
     results = Parser(add_help=False)
-    results.add_argument("--results", type=Path, metavar="CSV",
+    results.add_argument("--results", type=FILE, metavar="CSV",
                          help="the results table to read (default: results.csv of the reports directory)")
     columns = Parser(add_help=False)
-    columns.add_argument("--columns", type=Path, metavar="TOML",
+    columns.add_argument("--columns", type=FILE, metavar="TOML",
                          help="your designs on the paper tables' columns: [[column]] table, app, configuration "
                               "(paper or library), design, target (README: your own designs)")
     libraries = Parser(add_help=False)
-    libraries.add_argument("--cores-root", type=Path, action="append", metavar="DIR",
+    libraries.add_argument("--cores-root", type=DIRECTORY, action="append", metavar="DIR",
                            help="a library of your own .core files beside the project's (repeatable; the "
                                 "FUSESOC_CORES variable works too)")
     reading = Parser(add_help=False)
-    reading.add_argument("paths", nargs="+", type=Path, metavar="FILE_OR_DIR")
+    reading.add_argument("paths", nargs="+", type=ANY_PATH, metavar="FILE_OR_DIR")
     reading.add_argument("--device", help="the part, for reports that do not name it (yosys, nextpnr, icetime); "
                                           "never applied to a report of another family")
 
@@ -334,19 +350,19 @@ def parser() -> argparse.ArgumentParser:
 
     gate = commands.add_parser("regress", parents=[results, reports],
                                help="compare a run with the committed baseline; exit 1 on a regression")
-    gate.add_argument("--baseline", type=Path, metavar="DIR",
+    gate.add_argument("--baseline", type=DIRECTORY, metavar="DIR",
                       help="directory with results.csv and rules.toml (default: baseline/ of the reports directory; "
                            "of a --reports DIR that has none, the project's reports/baseline/, read only)")
     gate.add_argument("--update-baseline", action="store_true",
                       help="accept the run: its builds' rows replace theirs in the baseline (written to baseline/ of "
                            "the reports directory, or --baseline)")
-    gate.add_argument("--summary", type=Path, metavar="MD",
+    gate.add_argument("--summary", type=FILE, metavar="MD",
                       help="also append the Markdown report here ($GITHUB_STEP_SUMMARY)")
     gate.set_defaults(func=command_regress)
 
     merge = commands.add_parser("merge", parents=[reports, store, columns],
                                 help="join results tables of separate runs into the results table")
-    merge.add_argument("tables", nargs="+", type=Path, metavar="RESULTS_CSV")
+    merge.add_argument("tables", nargs="+", type=FILE, metavar="RESULTS_CSV")
     merge.set_defaults(func=command_merge)
 
     tables = commands.add_parser("tables", parents=[reports, store, results, columns],
@@ -356,7 +372,7 @@ def parser() -> argparse.ArgumentParser:
 
     report = commands.add_parser("report", parents=[results, store, reports, columns],
                                  help="the plots and the one-page HTML report of a run, in the reports directory")
-    report.add_argument("--screenshot", type=Path, metavar="PNG", help="render the page with headless Chromium")
+    report.add_argument("--screenshot", type=FILE, metavar="PNG", help="render the page with headless Chromium")
     report.add_argument("--compare", nargs=2, metavar="TOOLCHAIN",
                         help="the two toolchains of the Fig. 9 plot (yosys+nextpnr, diamond, vivado, quartus; "
                              "default: yosys+nextpnr and diamond, the paper's)")
@@ -388,10 +404,10 @@ def parser() -> argparse.ArgumentParser:
                           "--sweep K_MAGN=50,100,150 --sweep K_STEER=15,25,40): success rate and median time to "
                           "reach per point, as a CSV and a heat map under sim/")
     sim.add_argument("--json", action="store_true", help="each scene and the summary as a JSON line")
-    sim.add_argument("--reports", type=Path, metavar="DIR",
+    sim.add_argument("--reports", type=DIRECTORY, metavar="DIR",
                      help="write the plots to DIR/sim/ (default: the build tree's sim/, not committed; `--reports "
                           "reports` writes the project's reports/sim/, which the report page shows)")
-    sim.add_argument("--video", type=Path, metavar="GIF",
+    sim.add_argument("--video", type=FILE, metavar="GIF",
                      help="also write an animation of the first scene: the top view beside the camera pictures")
     sim.add_argument("-j", "--jobs", type=POSITIVE_INT, default=os.cpu_count() or 1,
                      help="scenes in parallel (default: the machine's cores)")
@@ -405,7 +421,7 @@ def parser() -> argparse.ArgumentParser:
     board.add_argument("app", help="follower_1cam, follower_2cam, tracker_3cam, self_balancing, pwm_leds")
     board.add_argument("--target", required=True, help="a board target of the app: ulx3s, alhambra2, tangnano20k, ...")
     board.add_argument("--flash", action="store_true", help="write the configuration flash (kept over power-off)")
-    board.add_argument("--bitstream", type=Path, help="program this file instead of building")
+    board.add_argument("--bitstream", type=FILE, help="program this file instead of building")
     board.add_argument("--dry-run", action="store_true", help="print the openFPGALoader command line only")
     board.set_defaults(func=command_program)
     return top
@@ -472,7 +488,9 @@ def main(argv: Sequence[str] | None = None) -> int:
             if project is not None:
                 projects.use(project)
             use_libraries(getattr(args, "cores_root", None))
-            return args.func(args, project)
+            status = args.func(args, project)
+            sys.stdout.flush()  # here, where a reader that went away (`| head`) is caught, not at exit
+            return status
     except RobobenchError as error:
         print(f"robobench: {error}", file=sys.stderr)
         return 2
