@@ -168,6 +168,12 @@ def command_sim(args: argparse.Namespace, project: Project) -> int:
     return sim_cli.run(args)
 
 
+def command_measure_faults(args: argparse.Namespace, project: Project) -> int:
+    from robobench.measure_faults import measure
+
+    return measure(args.kills, args.seed)
+
+
 def command_program(args: argparse.Namespace, project: Project) -> int:
     from robobench.program import program
 
@@ -412,6 +418,14 @@ def parser() -> argparse.ArgumentParser:
     sim.add_argument("-j", "--jobs", type=POSITIVE_INT, default=os.cpu_count() or 1,
                      help="scenes in parallel (default: the machine's cores)")
     sim.set_defaults(func=command_sim)
+
+    measuring = commands.add_parser("measure", help="measure the pipeline itself, writing the figures to reports/")
+    measures = measuring.add_subparsers(dest="measure", required=True, metavar="MEASUREMENT")
+    faults = measures.add_parser("faults", help="stop runs at random moments; do the reruns end with the rows of an "
+                                                "uninterrupted run? (reports/faults.md)")
+    faults.add_argument("--kills", type=POSITIVE_INT, default=50, help="how many runs to stop (default 50)")
+    faults.add_argument("--seed", type=NATURAL, default=1, help="the random moments' seed (default 1)")
+    faults.set_defaults(func=command_measure_faults)
 
     board = commands.add_parser("program", help="build an app for a board and program the board (openFPGALoader)",
                                 description="Build APP's board target (fusesoc run --build, into fusesoc's own work "
