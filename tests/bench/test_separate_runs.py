@@ -30,7 +30,7 @@ def test_every_command_with_reports_dir_changes_nothing_outside_it(tmp_path: Pat
         (["report"], ["report.html"]),
         (["regress"], []),
         (["regress", "--update-baseline"], ["baseline/results.csv", "baseline/rules.toml"]),
-        (["import", str(mrp), "--design", "follower_1cam"], ["store.csv"]),
+        (["import", str(mrp), "--design", "follower_1cam", "--force"], ["store.csv"]),
         (["merge", str(out / "results.csv")], ["results.csv", "builds.csv"]),
     ]
     before = tracked_state()
