@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import os
 import random
+import shutil
 import signal
 import subprocess
 import sys
@@ -71,10 +72,18 @@ def current_keys() -> set[str]:
     return done
 
 
-def measure(kills: int = 50, seed: int = 1) -> int:
-    """Stop ``kills`` runs at random moments (``seed``), rerun after each, and say how many reruns ended right."""
-    chance = random.Random(seed)
+def measure(kills: int = 50, seed: int = 1, reports: Path | None = None) -> int:
+    """Stop ``kills`` runs at random moments (``seed``), rerun after each, say how many reruns ended right, and
+    write it to faults.md in ``reports`` (the project's reports/ by default)."""
     scratch = Path(tempfile.mkdtemp(prefix="robobench_faults_"))
+    try:
+        return _measure(kills, seed, reports or current().own_reports, scratch)
+    finally:
+        shutil.rmtree(scratch, ignore_errors=True)
+
+
+def _measure(kills: int, seed: int, reports: Path, scratch: Path) -> int:
+    chance = random.Random(seed)
     reference_dir = scratch / "reference"
     first = start(reference_dir, "--rebuild")
     started = time.monotonic()
@@ -83,7 +92,7 @@ def measure(kills: int = 50, seed: int = 1) -> int:
     if first.returncode != 0:
         raise SystemExit(f"the uninterrupted run failed:\n{out}\n{err}")
     reference = figures(read_table(reference_dir / "results.csv", RESULTS))
-    reports = scratch / "killed"
+    killed = scratch / "killed"
     ways: Counter[str] = Counter()
     moments: Counter[str] = Counter()
     same = rebuilt_only_unfinished = 0
@@ -91,7 +100,7 @@ def measure(kills: int = 50, seed: int = 1) -> int:
     while kill < kills:
         way = chance.choice(list(SIGNALS))
         number, group = SIGNALS[way]
-        run = start(reports, "--rebuild")
+        run = start(killed, "--rebuild")
         time.sleep(chance.uniform(0, length))
         if run.poll() is not None:  # it finished first: not a stopped run
             run.communicate()
@@ -103,14 +112,14 @@ def measure(kills: int = 50, seed: int = 1) -> int:
         moments["while writing" if "nothing written" in said else "while building" if "finished and kept" in said
                 else "at a moment it cannot say (SIGKILL)"] += 1
         finished = current_keys()
-        rerun = start(reports)
+        rerun = start(killed)
         out, err = rerun.communicate()
         built = {line.split(": ", 1)[1].split(" (")[0] for line in out.splitlines() if line.startswith("built in")}
         if rerun.returncode != 0:
             print(f"kill {kill}: the rerun failed: {err[-500:]}", file=sys.stderr)
             continue
-        results_same = figures(read_table(reports / "results.csv", RESULTS)) == reference
-        store_same = figures(latest_runs(measured(reports / "store.csv"))) == reference
+        results_same = figures(read_table(killed / "results.csv", RESULTS)) == reference
+        store_same = figures(latest_runs(measured(killed / "store.csv"))) == reference
         same += results_same and store_same
         rebuilt_only_unfinished += not (built & finished)
         verdict = "same rows" if results_same and store_same else "DIFFERENT rows"
@@ -127,7 +136,7 @@ def measure(kills: int = 50, seed: int = 1) -> int:
              f"{kills} |",
              f"| reruns that rebuilt only what the stopped run had not finished | {rebuilt_only_unfinished} of "
              f"{kills} |", ""]
-    write_atomically(current().own_reports / OUT, "\n".join(lines))
+    write_atomically(reports / OUT, "\n".join(lines))
     print("\n".join(lines))
     return 0 if same == kills == rebuilt_only_unfinished else 1
 
