@@ -110,7 +110,8 @@ def _measure(kills: int, seed: int, reports: Path, scratch: Path) -> int:
         kill += 1
         ways[way] += 1
         moments["while writing" if "nothing written" in said else "while building" if "finished and kept" in said
-                else "at a moment it cannot say (SIGKILL)"] += 1
+                else "by SIGKILL, which it cannot see" if run.returncode == -signal.SIGKILL
+                else "before its builds started"] += 1
         finished = current_keys()
         rerun = start(killed)
         out, err = rerun.communicate()
