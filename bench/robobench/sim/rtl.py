@@ -51,6 +51,7 @@ FRAME_SECONDS = DATASHEET.frame_pclks() / CLK_HZ  # the sensor's own frame perio
 APPS = ("follower_1cam", "follower_2cam", "tracker_3cam")
 BOARD_TARGET = "ulx3s_vga"  # the app's parameters are those of its ULX3S build (the VGA one: no define)
 LOOP_DEFAULTS = {"DISPLAY": 0}
+CFLAGS = "-march=native -fno-stack-protector -fcf-protection=none -fno-plt"  # the model is ours: no hardening
 VERILATOR_FLAGS = ("--cc", "--exe", "--build", "-O3", "--x-assign", "fast", "--x-initial", "fast", "--noassert",
                    "-Wno-fatal", "-Wno-lint", "-Wno-style", "-j", "2", "-MAKEFLAGS", "OPT_FAST=-O3 OPT_GLOBAL=-O3")
 TRAINING_FRAMES = 12
@@ -184,7 +185,7 @@ class ModelSpec:
         headers = sorted(p for d in self.include_dirs() for p in d.glob("*.vh"))
         for source in [*self.sources(), self.harness, *headers]:
             digest.update(source.name.encode() + b"\0" + source.read_bytes() + b"\0")
-        digest.update(repr((self.top, sorted(self.parameters.items()), self.arguments, VERILATOR_FLAGS,
+        digest.update(repr((self.top, sorted(self.parameters.items()), self.arguments, VERILATOR_FLAGS, CFLAGS,
                             self.profiled, verilator_version())).encode())
         digest.update(self.training())
         return digest.hexdigest()[:16]
@@ -221,7 +222,7 @@ def build(spec: ModelSpec) -> Path:
         if spec.profiled:
             _profile(spec, objects, env)
         else:
-            _verilate(spec, objects, "-march=native", "", env)
+            _verilate(spec, objects, CFLAGS, "", env)
         staged = directory / ".loop.tmp"
         shutil.copy2(objects / "loop", staged)
         staged.replace(executable)
@@ -235,7 +236,7 @@ def _executable(spec: ModelSpec) -> Path:
 def _profile(spec: ModelSpec, objects: Path, env: Mapping[str, str]) -> None:
     """gcc's profile-guided build: an instrumented model runs the training input, then the model is compiled
     again with what it measured."""
-    _verilate(spec, objects, "-march=native -fprofile-generate", "-fprofile-generate", env)
+    _verilate(spec, objects, f"{CFLAGS} -fprofile-generate", "-fprofile-generate", env)
     trained = subprocess.run([str(objects / "loop"), *spec.arguments], input=spec.training(),
                              capture_output=True)
     if trained.returncode != 0:
@@ -243,7 +244,7 @@ def _profile(spec: ModelSpec, objects: Path, env: Mapping[str, str]) -> None:
                              f"(exit {trained.returncode}): {trained.stderr.decode(errors='replace')[-2000:]}")
     for stale in (*objects.glob("*.o"), *objects.glob("*.a"), objects / "loop"):
         stale.unlink()
-    _verilate(spec, objects, "-march=native -fprofile-use -fprofile-correction -Wno-missing-profile", "", env)
+    _verilate(spec, objects, f"{CFLAGS} -fprofile-use -fprofile-correction -Wno-missing-profile", "", env)
 
 
 def model_spec(config: RtlConfig, dropped_line_bytes: int = DROPPED_LINE_BYTES) -> ModelSpec:

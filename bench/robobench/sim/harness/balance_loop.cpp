@@ -16,7 +16,13 @@
 #include <memory>
 
 #include "Vself_balancing.h"
+#include "Vself_balancing___024root.h"
 #include "verilated.h"
+
+// The model's own evaluation, which Vself_balancing::eval() runs after its per-call housekeeping (a deleter's lock and an
+// end-of-evaluation message queue, both for threads and $display, which this design and harness never use): a
+// tenth of the loop's time. eval() runs once first, which also initializes the model.
+void Vself_balancing___024root___eval(Vself_balancing___024root* vlSelf);
 
 namespace {
 
@@ -52,9 +58,9 @@ class Loop {
     void cycle(int rx) {
         model_->imu_rx = rx;
         model_->clk = 1;
-        model_->eval();
+        Vself_balancing___024root___eval(model_->rootp);
         model_->clk = 0;
-        model_->eval();
+        Vself_balancing___024root___eval(model_->rootp);
         ++cycles_;
         for (int motor = 0; motor < 2; ++motor) {
             if ((model_->motor_pwm >> motor) & 1) driven_[motor] += ((model_->motor_dir >> motor) & 1) ? 1 : -1;

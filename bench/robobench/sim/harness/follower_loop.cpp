@@ -24,7 +24,13 @@
 #include <vector>
 
 #include "Vfollower.h"
+#include "Vfollower___024root.h"
 #include "verilated.h"
+
+// The model's own evaluation, which Vfollower::eval() runs after its per-call housekeeping (a deleter's lock and an
+// end-of-evaluation message queue, both for threads and $display, which this design and harness never use): a
+// tenth of the loop's time. eval() runs once first, which also initializes the model.
+void Vfollower___024root___eval(Vfollower___024root* vlSelf);
 
 namespace {
 
@@ -58,10 +64,10 @@ class Loop {
         model_->cam_vsync = vsync;
         model_->cam_href = href;
         model_->cam_d = d;
-        model_->eval();
+        Vfollower___024root___eval(model_->rootp);
         model_->clk = 1;
         model_->cam_pclk = all_pclk_;
-        model_->eval();
+        Vfollower___024root___eval(model_->rootp);
         ++cycles_;
         watch_spi();
     }
