@@ -193,12 +193,34 @@ def env_exports(_: Path) -> None:
 
 
 def sim_follower(tmp_path: Path) -> None:
-    """The README's line writes the committed reports/sim; this one, two simulated seconds of a scene into the
-    test's directory (reaching is tests/sim's)."""
-    done = succeeds(f".venv/bin/robobench sim follower_2cam --scenes 1 --time-limit 2 --reports {tmp_path}")
+    """The README's lines play 50 scenes (a minute each); this one, two simulated seconds of a scene into the test's
+    directory (reaching, and not reaching without steering, are tests/sim's)."""
+    done = succeeds(f".venv/bin/robobench sim follower_2cam --scenes 1 --time-limit 2 --param K_STEER=0 "
+                    f"--reports {tmp_path}")
     assert re.search(r"^follower_2cam: reached [01] of 1 scenes", done.stdout, re.M), done.stdout
     assert re.search(r"frames/s per loop", done.stdout)
-    _files_in(tmp_path / "sim", "follower_2cam_still_trajectories.png", "follower_2cam_still_trajectories.svg")
+    _files_in(tmp_path / "sim", "follower_2cam_mixed_trajectories.png", "follower_2cam_mixed_trajectories.svg")
+
+
+def sim_follower_json(tmp_path: Path) -> None:
+    """The same, with --json: a line per scene and the summary, which holds the band the page states."""
+    done = succeeds(f".venv/bin/robobench sim follower_2cam --scenes 1 --time-limit 2 --json --reports {tmp_path}")
+    lines = [json.loads(line) for line in done.stdout.splitlines()]
+    assert [next(iter(line)) for line in lines] == ["scene", "summary"], done.stdout
+    band = lines[-1]["band"]
+    assert (round(band["near_m"], 2), round(band["far_m"], 2), round(band["closest_m"], 2)) == (0.42, 0.88, 0.19)
+    assert "0.42 to 0.88 m" in README.read_text() and "0.42 to 0.88 m" in \
+        (REPOSITORY / "docs" / "closed-loop.md").read_text()
+
+
+def fps_measured(tmp_path: Path) -> None:
+    """The page's measurement plays 6 scenes per app; this one, one, into the test's directory: the table, and an
+    exit status that agrees with its last column."""
+    done = shell(f".venv/bin/robobench measure fps --scenes 1 --reports {tmp_path}")
+    table = (tmp_path / "sim" / "fps.md").read_text()
+    verdicts = re.findall(r"^\| (\w+) \| \d+x\d+ \|.* \| (yes|no) \|$", table, re.M)
+    assert [app for app, _ in verdicts] == ["follower_1cam", "follower_2cam", "tracker_3cam"], table
+    assert done.returncode == (0 if all(v == "yes" for _, v in verdicts) else 1), done.stderr
 
 
 def sim_balance(tmp_path: Path) -> None:
@@ -306,8 +328,10 @@ COMMANDS: dict[str, Callable[[Path], None]] = {
                           "CrossLink-NX Evaluation Board"),
         programs_a_file_no_board(".venv/bin/robobench program self_balancing --target crosslink_nx_evn",
                                  "CrossLink-NX Evaluation Board")),
-    ".venv/bin/robobench sim follower_2cam --scenes 20": sim_follower,
+    ".venv/bin/robobench sim follower_2cam --scenes 50 --seed 1 --json": sim_follower_json,
+    ".venv/bin/robobench sim follower_2cam --scenes 50 --seed 1 --param K_STEER=0": sim_follower,
     ".venv/bin/robobench sim self_balancing --scenes 6": sim_balance,
+    ".venv/bin/robobench measure fps": fps_measured,
     ".venv/bin/fusesoc run --setup --build --target tangnano20k fpga-robotics:apps:follower_1cam": app_bitstream(
         built(".venv/bin/fusesoc run --setup --build --target tangnano20k fpga-robotics:apps:follower_1cam",
               APPS / "fpga-robotics_apps_follower_1cam_1.0.0" / "tangnano20k", "*.fs", "next.log",

@@ -174,6 +174,12 @@ def command_measure_faults(args: argparse.Namespace, project: Project) -> int:
     return measure(args.kills, args.seed, args.reports or project.own_reports)
 
 
+def command_measure_fps(args: argparse.Namespace, project: Project) -> int:
+    from robobench.sim.measure_fps import measure
+
+    return measure(args.scenes, args.seed, args.reports or project.own_reports)
+
+
 def command_program(args: argparse.Namespace, project: Project) -> int:
     from robobench.program import program
 
@@ -397,15 +403,17 @@ def parser() -> argparse.ArgumentParser:
     sim.add_argument("app", metavar="APP", help="follower_1cam, follower_2cam, tracker_3cam or self_balancing")
     sim.add_argument("--scenes", type=POSITIVE_INT, default=20, help="how many scenes (default 20)")
     sim.add_argument("--seed", type=NATURAL, default=0, help="the scenes' seed (default 0)")
-    sim.add_argument("--kind", default="still", help="still, line, random or behind (default still)")
+    sim.add_argument("--kind", default="mixed",
+                     help="still, line (the ball rolls and stops), random (it wanders and stops), mixed (each "
+                          "scene one of those) or behind (default mixed)")
     sim.add_argument("--param", action="append", default=[], metavar="NAME=VALUE",
                      help="a Verilog parameter of follower, e.g. K_STEER=40 (repeatable)")
     sim.add_argument("--time-limit", type=POSITIVE, metavar="S",
-                     help="stop a scene not reached after S simulated seconds (default 15; self_balancing: a 10 s "
+                     help="stop a scene not reached after S simulated seconds (default 25; self_balancing: a 10 s "
                           "run)")
     sim.add_argument("--lighting", type=POSITIVE, metavar="SCALE",
-                     help="the scenes' lighting, a factor on every colour the cameras see (default: drawn per "
-                          "scene, 0.85 to 1.1)")
+                     help="the scenes' lighting, a factor on every colour the cameras see before their automatic "
+                          "exposure (default: drawn per scene, 0.6 to 1.3)")
     sim.add_argument("--world", action="append", default=[], metavar="NAME=VALUE",
                      help="a parameter of the simulated robot: the followers' time_constant_s, limit_dps, servo_dps; "
                           "self_balancing's com_height_m, wheel_radius_m, top_speed_rpm, time_constant_s, "
@@ -433,6 +441,13 @@ def parser() -> argparse.ArgumentParser:
     faults.add_argument("--reports", type=DIRECTORY, metavar="DIR",
                         help="where faults.md goes (default: the project's reports/, committed)")
     faults.set_defaults(func=command_measure_faults)
+    fps = measures.add_parser("fps", help="camera frames through the closed loop per wall second, each app, one loop "
+                                          "and two at once (reports/sim/fps.md); exit 1 when a loop is under 30")
+    fps.add_argument("--scenes", type=POSITIVE_INT, default=6, help="still-ball scenes per app (default 6)")
+    fps.add_argument("--seed", type=NATURAL, default=0, help="the scenes' seed (default 0)")
+    fps.add_argument("--reports", type=DIRECTORY, metavar="DIR",
+                     help="where sim/fps.md goes (default: the project's reports/, committed)")
+    fps.set_defaults(func=command_measure_fps)
 
     board = commands.add_parser("program", help="build an app for a board and program the board (openFPGALoader)",
                                 description="Build APP's board target (fusesoc run --build, into fusesoc's own work "

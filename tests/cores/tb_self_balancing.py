@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 """Smoke test of the self_balancing app's top level: a recorded-style tilt trace sent over the serial line at the
-configured baud makes both motors' direction and PWM duty follow the PD model (models/control.pd_law with the
-app's gains, saturated at full PWM)."""
+configured baud makes both motors' direction and PWM duty follow the app's law (models/control.balance_law: the PD
+law with the app's gains on a set point its speed loop leans, saturated at full PWM)."""
 
 from __future__ import annotations
 
@@ -11,11 +11,12 @@ from cocotb.clock import Clock
 from cocotb.triggers import ClockCycles, FallingEdge, ReadOnly, RisingEdge, Timer
 from serial_line import send_byte
 
-from models.control import pd_law
+from models.control import balance_law
 from models.imu_serial import balancing_trace
 
 CLK_HZ, BAUD, PWM_HZ = param("CLK_HZ"), param("BAUD"), param("PWM_HZ")
 KP, KD, SHIFT, SETPOINT = param("KP"), param("KD"), param("SHIFT"), param("SETPOINT")
+SPEED_LOOP, SPEED_SHIFT, LEAN_SHIFT = param("SPEED_LOOP"), param("SPEED_SHIFT"), param("LEAN_SHIFT")
 PERIOD = CLK_HZ // PWM_HZ
 
 
@@ -40,7 +41,7 @@ async def drive_follows_the_pd_law(dut) -> None:
     await ClockCycles(dut.clk, 10)
     byte_ns = round(10e9 / BAUD)
     trace = balancing_trace(40, seed=8)
-    drives = pd_law(trace, SETPOINT, KP, KD, SHIFT, PERIOD)
+    drives = balance_law(trace, SETPOINT, KP, KD, SHIFT, PERIOD, SPEED_SHIFT, LEAN_SHIFT, bool(SPEED_LOOP))
     assert min(drives) < 0 < max(drives), "the trace drives both ways"
     for (integer, decimal), drive in zip(trace, drives, strict=True):
         await Timer(4 * byte_ns, unit="ns")  # the silence between samples that frames them

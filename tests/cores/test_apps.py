@@ -36,9 +36,10 @@ def test_follower_app(app: str) -> None:
                               BENCH_HDL / "follower_bench.v"])
 
 
-def test_self_balancing_app() -> None:
+@pytest.mark.parametrize("speed_loop", [1, 0], ids=["with its speed loop", "the PD law alone"])
+def test_self_balancing_app(speed_loop: int) -> None:
     parameters = {"CLK_HZ": 12_000_000, "BAUD": 115_200, "PWM_HZ": 20_000, "KP": 64, "KD": 256, "SHIFT": 4,
-                  "SETPOINT": 9000}
+                  "SETPOINT": 9000, "SPEED_LOOP": speed_loop, "SPEED_SHIFT": 3, "LEAN_SHIFT": 2}
     run_cocotb("fpga-robotics:apps:self_balancing", "self_balancing", "tb_self_balancing", parameters)
 
 

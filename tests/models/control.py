@@ -85,3 +85,23 @@ def pd_law(angles: list[tuple[int, int]], setpoint: int, kp: int, kd: int, shift
         outputs.append(clamp((kp * error + kd * change) >> shift, -limit, limit))
         previous = error
     return outputs
+
+
+def balance_law(angles: list[tuple[int, int]], setpoint: int, kp: int, kd: int, shift: int, limit: int,
+                speed_shift: int, lean_shift: int, speed_loop: bool = True) -> list[int]:
+    """u per sample of the self-balancing app (its header): the PD law on e = setpoint' - angle, where setpoint' is
+    setpoint + (speed >> lean_shift) with speed the drive's exponential average over 2**speed_shift samples (kept
+    with speed_shift fraction bits, updated by each u after it is computed); e_prev is the previous sample's e, its
+    own setpoint' included. Without the speed loop, pd_law."""
+    outputs, previous, speed_sum = [], None, 0
+    for integer, decimal in angles:
+        speed = speed_sum >> speed_shift
+        target = setpoint + ((speed >> lean_shift) if speed_loop else 0)
+        error = target - (integer * 100 + decimal)
+        change = 0 if previous is None else error - previous
+        u = clamp((kp * error + kd * change) >> shift, -limit, limit)
+        outputs.append(u)
+        previous = error
+        speed_sum += u - speed
+    return outputs
+

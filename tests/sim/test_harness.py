@@ -5,6 +5,7 @@ the command line."""
 
 import json
 import math
+from dataclasses import replace
 
 import imageio.v3 as iio
 import numpy as np
@@ -68,10 +69,8 @@ def test_the_robot_drives_and_turns_as_the_kinematics_say() -> None:
     assert math.hypot(spin.x, spin.y) == pytest.approx(0.0, abs=1e-9)
 
 
-def test_the_compressed_camera_timing_gives_the_rtl_the_same_pictures() -> None:
-    """The loop cuts the source lines the capture drops to two bytes: the RTL's commands must be those it sends when
-    every line comes whole (a wrong guess of which lines it keeps would blank the picture)."""
-    config = app_config("follower_2cam")
+def moving_ball_frames(config) -> list[list[np.ndarray]]:
+    """Six frames of noisy grey with a red ball that crosses the cameras, then none."""
     rng = np.random.default_rng(5)
     frames = []
     for x in (0.1, 0.3, 0.45, 0.55, 0.8, None):
@@ -82,18 +81,36 @@ def test_the_compressed_camera_timing_gives_the_rtl_the_same_pictures() -> None:
             ys, xs = np.ogrid[0:config.height, 0:config.width]
             pictures[camera][(xs - u * config.width) ** 2 + (ys - 60) ** 2 <= 25 ** 2] = (230, 30, 20)
         frames.append(pictures)
+    return frames
 
-    def commands(dropped_line_bytes: int) -> list[bytes]:
-        """Every message, in order (the frames' ends fall at other moments, so the frame a message lands in may
-        differ), after a millisecond more for the last one."""
-        with RtlRobot(config, dropped_line_bytes) as rtl:
-            reports = [rtl.frame(pictures) for pictures in frames] + [rtl.idle(25_000)]
-        return [message for report in reports for _, message in report.messages]
 
-    compressed, whole = commands(2), commands(0)
+def commands(config, frames: list[list[np.ndarray]], dropped_line_bytes: int = 2) -> list[bytes]:
+    """Every message, in order (the frames' ends fall at other moments, so the frame a message lands in may
+    differ), after a millisecond more for the last one."""
+    with RtlRobot(config, dropped_line_bytes) as rtl:
+        reports = [rtl.frame(pictures) for pictures in frames] + [rtl.idle(25_000)]
+    return [message for report in reports for _, message in report.messages]
+
+
+def test_the_compressed_camera_timing_gives_the_rtl_the_same_pictures() -> None:
+    """At the app's own SCALE the loop cuts the source lines the capture drops to two bytes: the RTL's commands must
+    be those it sends when every line comes whole (a wrong guess of which lines it keeps would blank the picture)."""
+    config = replace(app_config("follower_2cam"), sensor_scaled=False, profiled=False)
+    frames = moving_ball_frames(config)
+    compressed, whole = commands(config, frames, 2), commands(config, frames, 0)
     assert compressed == whole
     speeds = [decode(m).value for m in compressed if decode(m).kind == gopigo3.SET_MOTOR_DPS]
     assert len(set(speeds)) > 3, f"the pictures should have moved the wheels: {speeds}"
+
+
+def test_the_sensor_scaled_model_sends_what_the_apps_own_scale_sends() -> None:
+    """The loop's model takes the frame at its size from the sensor (SCALE 1) where the board builds decimate
+    640x480 in the FPGA: the same frames must give the same messages."""
+    config = app_config("follower_2cam")
+    frames = moving_ball_frames(config)
+    scaled = commands(config, frames)
+    assert scaled == commands(replace(config, sensor_scaled=False, profiled=False), frames)
+    assert len({decode(m).value for m in scaled if decode(m).kind == gopigo3.SET_MOTOR_DPS}) > 3
 
 
 def test_messages_arrive_within_the_frame_they_are_applied_in() -> None:
@@ -113,10 +130,12 @@ def test_robobench_sim_prints_scenes_and_a_summary(tmp_path, capsys) -> None:
     assert [s["index"] for s in scenes] == [0, 1]
     assert summary["summary"]["scenes"] == 2
     assert summary["summary"]["reached"] == sum(s["reached"] for s in scenes)
-    assert summary["reach_m"] == pytest.approx(loop.reach_distance(app_config("follower_2cam")))
+    band = loop.stop_band(app_config("follower_2cam"))
+    assert summary["band"] == {"near_m": band.near_m, "far_m": band.far_m, "facing_rad": band.facing_rad,
+                               "closest_m": band.closest_m}
     assert sorted(p.name for p in tmp_path.iterdir()) == ["scene0.gif", "sim"]
-    assert sorted(p.name for p in (tmp_path / "sim").iterdir()) == ["follower_2cam_still_trajectories.png",
-                                                                  "follower_2cam_still_trajectories.svg"]
+    assert sorted(p.name for p in (tmp_path / "sim").iterdir()) == ["follower_2cam_mixed_trajectories.png",
+                                                                  "follower_2cam_mixed_trajectories.svg"]
     animation = iio.imread(video, index=None)
     assert len(animation) == math.ceil(scenes[0]["frames"] / 3)  # every third camera frame
 
@@ -124,7 +143,7 @@ def test_robobench_sim_prints_scenes_and_a_summary(tmp_path, capsys) -> None:
 @pytest.mark.parametrize(("arguments", "says"), [
     (["--param", "K_STEER"], "expected NAME=VALUE"),
     (["--param", "NO_SUCH=1"], "NO_SUCH is not a parameter of follower.v"),
-    (["--kind", "bouncing"], "one of still, line, random, behind"),
+    (["--kind", "bouncing"], "one of still, line, random, mixed, behind"),
     (["--world", "bogus=1"], "NAME one of time_constant_s, limit_dps, servo_dps"),
     (["--sweep", "K_STEER=1,x"], "expected NAME=V1,V2,..."),
     (["--sweep", "A=1", "--sweep", "B=1", "--sweep", "C=1"], "one or two parameters"),
@@ -144,10 +163,10 @@ def test_a_sweep_compares_the_points_on_the_same_scenes(tmp_path, capsys) -> Non
     way reaches more often."""
     assert main(["sim", "follower_2cam", "--scenes", "2", "--seed", str(11), "--sweep", "K_STEER=-25,25",
                  "--time-limit", "5", "--reports", str(tmp_path)]) == 0
-    table = pd.read_csv(tmp_path / "sim" / "follower_2cam_still_sweep_K_STEER.csv")
+    table = pd.read_csv(tmp_path / "sim" / "follower_2cam_mixed_sweep_K_STEER.csv")
     assert table["K_STEER"].tolist() == [-25, 25] and table["scenes"].tolist() == [2, 2]
     assert table.loc[1, "success_rate"] > table.loc[0, "success_rate"]
-    assert (tmp_path / "sim" / "follower_2cam_still_sweep_K_STEER.svg").is_file()
+    assert (tmp_path / "sim" / "follower_2cam_mixed_sweep_K_STEER.svg").is_file()
     assert "K_STEER=25: reached" in capsys.readouterr().out
 
 

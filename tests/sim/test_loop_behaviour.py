@@ -1,8 +1,7 @@
 # SPDX-License-Identifier: MIT
 """What else a robot user expects of the closed loop: a ball out of view is not chased, a moving ball is
-followed, the tracker's turret keeps the rear ball centred, and a core with a sign flipped fails the loop."""
-
-import pytest
+followed, the tracker's turret keeps the rear ball centred, and the turret turned the wrong way fails that.
+(Controllers and wiring that are wrong for reaching the ball: test_wrong_controllers.py.)"""
 
 from robobench.sim import loop
 from robobench.sim.rtl import app_config
@@ -11,10 +10,13 @@ SEED = 11
 REAR_BEARING_BOUND_DEG = 5.0  # the turret's mean absolute error on a ball rolling across at 12 cm/s
 
 
+NEAR = (0.95, 1.3)  # starts a little beyond the stop band: the behaviour, not the long approach, is the point
+
+
 def play(app: str, kind: str, scenes: int, time_limit_s: float | None = None, stop_when_reached: bool = True,
          **parameters: int):
     config = app_config(app, parameters, profiled=not parameters)  # a variant runs briefly: one compile will do
-    chosen = loop.scenes_of(config, scenes, SEED, kind, time_limit_s=time_limit_s)
+    chosen = loop.scenes_of(config, scenes, SEED, kind, time_limit_s=time_limit_s, distances=NEAR)
     return loop.run_scenes(config, chosen, jobs=2, stop_when_reached=stop_when_reached)
 
 
@@ -25,27 +27,24 @@ def test_a_ball_behind_the_robot_is_not_chased() -> None:
 
 
 def test_a_moving_ball_is_followed() -> None:
-    """A ball rolling across at 8 cm/s leaves a robot that does not turn within a few seconds; the follower keeps it
-    in view and stays near it, at about the distance it stops at."""
+    """A ball rolling across leaves a robot that does not turn within a few seconds; the follower keeps it in view
+    and, once it has stopped, comes to rest by it."""
     config = app_config("follower_2cam")
-    for result in play("follower_2cam", "line", 2, time_limit_s=8.0, stop_when_reached=False):
+    band = loop.stop_band(config)
+    for result in play("follower_2cam", "line", 2, time_limit_s=10.0, stop_when_reached=False):
         assert result.in_view_share >= 0.95, f"scene {result.index}: in view {result.in_view_share:.0%} of the time"
-        assert result.final_distance_m < 1.25 * loop.reach_distance(config), result.final_distance_m
+        assert result.reached and band.near_m <= result.final_distance_m <= band.far_m, \
+            (result.index, result.final_distance_m)
 
 
 def test_the_turret_keeps_the_rear_ball_centred_while_the_front_follows() -> None:
     results = play("tracker_3cam", "still", 2, time_limit_s=5.0, stop_when_reached=False)
-    assert all(r.reached for r in results)
+    assert all(r.in_view_share >= 0.95 for r in results), [r.in_view_share for r in results]
     errors = [r.rear_bearing_error_deg for r in results]
     assert max(errors) < REAR_BEARING_BOUND_DEG, errors
 
 
-@pytest.mark.parametrize(("app", "parameter", "value"), [("follower_2cam", "K_STEER", -25),
-                                                          ("tracker_3cam", "SERVO_DIRECTION", -1)])
-def test_a_core_with_its_sign_flipped_fails_the_loop(app: str, parameter: str, value: int) -> None:
-    """The check above is not blind: steering or the servo turned the wrong way through a parameter fails it."""
-    results = play(app, "still", 2, time_limit_s=4.0, **{parameter: value})
-    if parameter == "K_STEER":  # the reaching test's own criterion fails
-        assert loop.summarize(results, 0.0).success_rate < 0.9
-    else:
-        assert min(r.rear_bearing_error_deg for r in results) > 3 * REAR_BEARING_BOUND_DEG
+def test_the_turret_turned_the_wrong_way_fails_that() -> None:
+    """The check above is not blind: the servo turned the wrong way through a parameter misses it threefold."""
+    results = play("tracker_3cam", "still", 2, time_limit_s=4.0, SERVO_DIRECTION=-1)
+    assert min(r.rear_bearing_error_deg for r in results) > 3 * REAR_BEARING_BOUND_DEG

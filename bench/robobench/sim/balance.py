@@ -10,8 +10,8 @@ degrees (upright is the set point; leaning forward reads less), with noise, as t
 Mounted so, a forward lean is a positive error in pd_ctrl and a forward drive (dir 1), which is what catches it.
 
 A PD law on the tilt alone leaves the base's speed free: the upright robot creeps, a little faster the longer it
-runs (one slow unstable mode of the linearized loop), so a run reports how far it travelled as well as whether it
-stayed up.
+runs (one slow unstable mode of the linearized loop), which the app's speed loop (self_balancing.v) stops; a run
+reports how far it travelled as well as whether it stayed up.
 """
 
 from __future__ import annotations
@@ -54,6 +54,7 @@ class Pendulum:
     rate: float = 0.0
     wheel: float = 0.0  # wheel speed, rad/s
     x: float = 0.0  # the base's travel, m
+    coupling: float = 1.0  # the base's acceleration tips the pendulum back; -1, a world where it tips it on (tests)
 
     def advance(self, seconds: float, drive: float) -> None:
         """Move for ``seconds`` with the bridge's mean output ``drive`` (-1 .. 1)."""
@@ -65,7 +66,8 @@ class Pendulum:
             spin_up = (drive * top - self.wheel) / m.time_constant_s
             self.wheel += spin_up * dt
             acceleration = spin_up * m.wheel_radius_m
-            self.rate += (GRAVITY * math.sin(self.theta) - acceleration * math.cos(self.theta)) / m.com_height_m * dt
+            self.rate += (GRAVITY * math.sin(self.theta) - self.coupling * acceleration * math.cos(self.theta)) \
+                / m.com_height_m * dt
             self.theta += self.rate * dt
             self.x += self.wheel * m.wheel_radius_m * dt
 
@@ -142,10 +144,11 @@ def run_balances(parameters: Mapping[str, int], tilts: list[float], seed: int, j
 
 
 def run_balance(parameters: Mapping[str, int], index: int, start_tilt_deg: float, seconds: float = RUN_SECONDS,
-                seed: int = 0, model: BalanceModel | None = None, profiled: bool = True) -> BalanceResult:
+                seed: int = 0, model: BalanceModel | None = None, profiled: bool = True,
+                coupling: float = 1.0) -> BalanceResult:
     model = model or BalanceModel()
     rng = np.random.default_rng([seed, index])
-    robot = Pendulum(model, theta=math.radians(start_tilt_deg))
+    robot = Pendulum(model, theta=math.radians(start_tilt_deg), coupling=coupling)
     dt = 1 / model.sample_hz
     trace, fell_at, start = [], None, time.perf_counter()
     with BalanceRtl(parameters, model.sample_hz, profiled) as rtl:

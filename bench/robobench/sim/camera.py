@@ -9,7 +9,10 @@ of view so their views meet at the middle and do not overlap (camera 0 the left 
 rear camera 8 cm behind the axle and 12 cm up, looking back, on the pan servo.
 
 A picture: a wall above the horizon and the floor below it, greys with per-pixel sensor noise, and each ball as a
-shaded disc, the nearest painted last; the lighting scales it all.
+shaded disc, the nearest painted last; the lighting scales it all, and the sensor's automatic exposure, which the
+cores' OV7670 table turns on (COM8: AEC and AGC), scales it back: each frame's gain brings the mean level toward
+AEC_TARGET, from the last frame's mean, within the gain range (the camera has run before a scene starts: its first
+frame is exposed for the scene's light).
 """
 
 from __future__ import annotations
@@ -23,6 +26,8 @@ from robobench.sim.world import Ball, Robot, World
 
 HFOV = 2 * math.atan(640 * 3.6e-6 / 2 / 3.6e-3)
 WALL_GREY, FLOOR_GREY, NOISE = 135, 105, 18
+AEC_TARGET = (WALL_GREY + FLOOR_GREY) / 2  # the mean level automatic exposure holds: the room's at lighting 1
+AEC_GAIN = (0.25, 4.0)  # exposure and gain together, as far as the scenes' lighting asks
 
 
 @dataclass(frozen=True)
@@ -95,4 +100,14 @@ def render(world: World, mount: Mount, width: int, height: int) -> np.ndarray:
         shade = 1.0 - 0.2 * inside[disc] / max(r * r, 1e-6)  # a little darker toward the rim
         image[disc] = np.array(ball.rgb, dtype=np.float32) * shade[:, None]
     image += rng.normal(0, NOISE, size=(height, width, 1)).astype(np.float32)
-    return np.clip(image * world.lighting, 0, 255).astype(np.uint8)
+    lit = image * world.lighting
+    gain = world.exposure.get(mount)
+    if gain is None:  # exposed for the light already
+        gain = _within(AEC_TARGET / max(float(lit.mean()), 1.0))
+    picture = np.clip(lit * gain, 0, 255)
+    world.exposure[mount] = _within(gain * (AEC_TARGET / max(float(picture.mean()), 1.0)) ** 0.5)
+    return picture.astype(np.uint8)
+
+
+def _within(gain: float) -> float:
+    return min(max(gain, AEC_GAIN[0]), AEC_GAIN[1])

@@ -6,6 +6,7 @@ from __future__ import annotations
 import argparse
 import itertools
 import json
+import math
 import sys
 import time
 from dataclasses import asdict, fields
@@ -52,17 +53,19 @@ def world_model(model_class: type, settings: list[str]):
 
 def scene_line(result: SceneResult) -> str:
     outcome = (f"reached in {result.time_to_reach_s:.2f} s" if result.reached
-               else f"not reached, {result.final_distance_m:.2f} m away")
+               else f"ran into the ball at {result.simulated_s:.2f} s" if result.collided
+               else f"not reached, {result.final_distance_m:.2f} m away at {result.final_bearing_deg:+.1f} deg")
     rear = (f", rear bearing error {result.rear_bearing_error_deg:.1f} deg"
             if result.rear_bearing_error_deg is not None else "")
     return (f"scene {result.index:3d} ({result.kind}): {outcome}; {result.frames} frames, "
             f"{result.simulated_s:.2f} simulated s, {result.wall_s:.2f} wall s{rear}")
 
 
-def summary_lines(app: str, summary: Summary, reach_m: float, jobs: int) -> list[str]:
+def summary_lines(app: str, summary: Summary, band: loop.StopBand, jobs: int) -> list[str]:
     median = f"{summary.median_time_to_reach_s:.2f} s" if summary.median_time_to_reach_s is not None else "none"
-    lines = [f"{app}: reached {summary.reached} of {summary.scenes} scenes ({100 * summary.success_rate:.0f} %), "
-             f"the ball's centre within {reach_m:.2f} m of the robot's front; median time to reach {median}",
+    lines = [f"{app}: reached {summary.reached} of {summary.scenes} scenes ({100 * summary.success_rate:.0f} %): at "
+             f"rest {band.near_m:.2f} to {band.far_m:.2f} m from the ball, facing it within "
+             f"{math.degrees(band.facing_rad):.1f} deg; median time to reach {median}",
              f"{summary.frames} camera frames through the RTL in {summary.wall_s:.1f} s: "
              f"{summary.frames_per_second:.1f} frames/s per loop (median of the scenes), "
              f"{summary.frames / max(summary.wall_s, 1e-9):.1f} frames/s in all with {jobs} in parallel"]
@@ -156,7 +159,7 @@ def run_sweep(args: argparse.Namespace) -> int:
 
 def run(args: argparse.Namespace) -> int:
     if args.app == balance.APP:
-        unused = [option for option, given in (("--sweep", args.sweep), ("--kind", args.kind != "still"),
+        unused = [option for option, given in (("--sweep", args.sweep), ("--kind", args.kind != "mixed"),
                                                ("--lighting", args.lighting is not None), ("--video", args.video))
                   if given]
         if unused:
@@ -183,10 +186,10 @@ def run(args: argparse.Namespace) -> int:
     if args.video:
         written.append(plots.animation(config, results[0], args.video))
     if args.json:
-        print(json.dumps({"summary": asdict(summary), "reach_m": loop.reach_distance(config),
+        print(json.dumps({"summary": asdict(summary), "band": asdict(loop.stop_band(config)),
                           "plots": [shown(p) for p in written]}))
     else:
-        for line in summary_lines(args.app, summary, loop.reach_distance(config), args.jobs):
+        for line in summary_lines(args.app, summary, loop.stop_band(config), args.jobs):
             print(line)
         print(f"wrote {', '.join(shown(p) for p in written)}", file=sys.stdout)
     return 0

@@ -3,13 +3,17 @@
 messages at the moments it sent them, move the world a frame period, again.
 
 A scene is seeded: the robot starts at the origin facing +x, the ball (the app's front colour, 15 cm across)
-somewhere in view 1.0 to 1.6 m away, a few balls of other colours about, the lighting 0.85 to 1.1 (or as
-given). ``kind``: ``still``, ``line`` (the ball rolls across at 8 cm/s), ``random`` (it wanders at up to 10 cm/s)
-or ``behind`` (the ball is behind the robot, which must not chase it). Apps with a rear camera get a second ball
-of the rear colour behind the robot, rolling across, and are scored on its bearing.
+anywhere in view from 0.4 m (nearer than the motor law stops: the robot must back off) out to where the detector
+still sees it, a few balls of other colours about, near colours among them, the lighting 0.6 to 1.3. ``kind``:
+``still``, ``line`` (the ball rolls across and slows to a stop), ``random`` (it wanders, then stops), ``mixed``
+(each scene one of those three) or ``behind`` (the ball is behind the robot, which must not chase it). Apps with a
+rear camera get a second ball of the rear colour behind the robot, rolling across, and are scored on its bearing.
 
-Reached: the ball's centre within REACH_FACTOR x the distance at which it fills the proximity-5 share of a frame
-(where the motor law stops), from the robot's front, before the time limit.
+Reached means what the app is for (StopBand): the robot has come to rest (no wheel faster than REST_DPS for REST_S)
+by a ball at rest, facing it (the ball's centre within FACING_SHARE of its own angular radius of the front's
+axis: the detector's centred rule holds a tenth), at a distance inside the band the app's own proximity
+thresholds give (from where the ball fills PROX_T6 of a frame to where it fills PROX_T5, each widened by
+BAND_MARGIN), and never nearer than the ball's radius and half the robot's length (a collision ends the scene).
 """
 
 from __future__ import annotations
@@ -26,25 +30,65 @@ import numpy as np
 from robobench.errors import RobobenchError
 from robobench.sim import camera, gopigo3
 from robobench.sim.rtl import CLK_HZ, FRAME_SECONDS, RtlConfig, RtlRobot, build_model, in_order
-from robobench.sim.world import Ball, DriveModel, Robot, World
+from robobench.sim.world import Ball, DriveModel, Faults, Robot, World
 
-KINDS = ("still", "line", "random", "behind")
+KINDS = ("still", "line", "random", "mixed", "behind")
 BALL_RADIUS_M = 0.075
+ROBOT_HALF_LENGTH_M = 0.115  # the GoPiGo3's body is about 23 cm long: its axle to its front bumper
 FRONT_RGB, REAR_RGB = (230, 30, 20), (25, 220, 30)  # follower's FRONT_COLOR red and REAR_COLOR green
-DISTRACTOR_RGB = ((20, 40, 230), (230, 220, 30), (30, 210, 220), (220, 30, 220))  # blue, yellow, cyan, magenta
-REACH_FACTOR = 1.2
-TIME_LIMIT_S = 15.0
+# Distractors: other colours, and colours near the front one's (orange, pink, a deep magenta, brown-red with too
+# much green) that its colour rule must refuse.
+DISTRACTOR_RGB = ((20, 40, 230), (230, 220, 30), (30, 210, 220), (220, 30, 220), (235, 130, 30), (230, 110, 150),
+                  (200, 100, 60))
+TIME_LIMIT_S = 25.0  # from the farthest start the motor law's last proximity steps are slow: about 16 s
 SETTLE_S = 1.0  # the rear bearing is scored after this, once the servo has had time to find the ball
+REST_DPS, REST_S = 10.0, 0.5  # at rest: no wheel faster than 10 degrees a second (0.6 cm/s), for half a second
+# Settled elsewhere this long (out of the band, or not facing it), by a ball at rest: in place, within SETTLED_M and
+# SETTLED_RAD, at rest or dithering: the RTL sees much the same picture frame after frame, so it stays; the scene
+# ends, not reached.
+SETTLED_S, SETTLED_M, SETTLED_RAD = 1.0, 0.01, math.radians(3.0)
+HOLD_S = 0.5  # once reached, the scene runs on this long: the robot must stay where it came to rest
+# The detector counts the pixels its colour rule passes, fewer than the whole disc (its rim is shaded, the sensor
+# noisy), so it sees the ball a little farther than it is; and the wheels lag: the band's edges, 20 % wider.
+BAND_MARGIN = 0.2
+FACING_SHARE = 0.25  # of the ball's angular radius
+NEAREST_START_M = 0.4  # nearer than the stop band: the robot must reverse
+FARTHEST_SHARE = 0.95  # of the distance where the ball fills PROX_T1 (beyond it the detector sees nothing)
+START_BEARING = 0.95  # of the front view's half angle, either way
 
 
-def stop_distance(width: int, height: int, radius: float = BALL_RADIUS_M) -> float:
-    """Camera to ball centre where the ball covers 16/150 of the frame (proximity 5: the motor law's stop)."""
-    disc = math.sqrt(16 * width * height / 150 / math.pi)
-    return camera.focal_pixels(width) * radius / disc
+def proximity_distance(config: RtlConfig, level: int, radius: float = BALL_RADIUS_M) -> float:
+    """Front camera to ball centre where a ball in view, whole, covers the app's proximity threshold ``level``
+    (PROX_Tk = 2**(k-1) x WIDTH x HEIGHT / 150 pixels, camera_line's default)."""
+    disc = math.sqrt(2 ** (level - 1) * config.width * config.height / 150 / math.pi)
+    return camera.focal_pixels(config.width) * radius / disc
 
 
-def reach_distance(config: RtlConfig) -> float:
-    return REACH_FACTOR * stop_distance(config.width, config.height)
+@dataclass(frozen=True)
+class StopBand:
+    """Where a robot that reached the ball rests: the front-to-ball distances between proximity 6 (nearer: it
+    backs off) and 5 (farther: it comes on), each widened by BAND_MARGIN; the bearing within which it faces it;
+    how near its axle may come."""
+
+    near_m: float
+    far_m: float
+    facing_rad: float
+    closest_m: float = BALL_RADIUS_M + ROBOT_HALF_LENGTH_M
+
+    def holds(self, distance: float, bearing: float) -> bool:
+        return self.near_m <= distance <= self.far_m and abs(bearing) <= self.facing_rad
+
+
+def stop_band(config: RtlConfig) -> StopBand:
+    near, far = proximity_distance(config, 6), proximity_distance(config, 5)
+    stop = (near + far) / 2
+    return StopBand((1 - BAND_MARGIN) * near, (1 + BAND_MARGIN) * far,
+                    FACING_SHARE * math.atan(BALL_RADIUS_M / stop))
+
+
+def start_distances(config: RtlConfig) -> tuple[float, float]:
+    """Where a scene's ball starts: from nearer than the app stops to where its detector still sees the ball."""
+    return NEAREST_START_M, FARTHEST_SHARE * proximity_distance(config, 1)
 
 
 @dataclass
@@ -56,46 +100,47 @@ class Scene:
     time_limit_s: float = TIME_LIMIT_S
 
 
-START_DISTANCES_M = (1.0, 1.6)  # where a scene's ball starts: this far away,
-START_BEARINGS = (-0.8, 0.8)  # at this fraction of the front view's half angle (behind: +-0.6 rad about the rear)
-
-
-def make_scene(config: RtlConfig, seed: int, index: int, kind: str = "still",
+def make_scene(config: RtlConfig, seed: int, index: int, kind: str = "mixed",
                drive: DriveModel | None = None, lighting: float | None = None,
-               start: tuple[float, float] | None = None) -> Scene:
+               start: tuple[float, float] | None = None, faults: Faults | None = None,
+               distances: tuple[float, float] | None = None) -> Scene:
     """Scene ``index`` of ``seed``; ``start`` (distance in m, bearing as a fraction of the half view) places the
-    ball instead of the draw, everything else drawn as ever."""
+    ball instead of the draw, everything else drawn as ever; ``faults`` wires the robot wrong (tests only);
+    ``distances`` draws the start between those instead of start_distances."""
     if kind not in KINDS:
         raise ValueError(f"scene kind {kind!r}: one of {', '.join(KINDS)}")
     rng = np.random.default_rng([seed, index])
     front = config.parameters["FRONT"]
     half_view = camera.HFOV / 2 * front
-    distance = rng.uniform(*START_DISTANCES_M)
-    angle = math.pi + rng.uniform(-0.6, 0.6) if kind == "behind" else rng.uniform(*START_BEARINGS) * half_view
+    distance = rng.uniform(*(distances or start_distances(config)))
+    angle = math.pi + rng.uniform(-0.6, 0.6) if kind == "behind" else rng.uniform(-1, 1) * START_BEARING * half_view
     if start is not None:
         distance, angle = start[0], start[1] * half_view
     ball = Ball(camera.FRONT.forward_m + distance * math.cos(angle), distance * math.sin(angle), BALL_RADIUS_M,
                 FRONT_RGB)
     across = rng.choice([-1.0, 1.0])
-    if kind == "line":
-        ball.motion, ball.vx, ball.vy = "line", -0.08 * across * math.sin(angle), 0.08 * across * math.cos(angle)
-    elif kind == "random":
-        ball.motion, ball.speed = "random", 0.10
+    motion = str(rng.choice(["still", "still", "line", "random"])) if kind == "mixed" else kind
+    speed = float(rng.uniform(0.06, 0.15))
+    if motion == "line":  # rolls across the robot's view and slows to a stop in 1.5 to 4 s
+        ball.motion, ball.deceleration = "line", 0.04
+        ball.vx, ball.vy = -speed * across * math.sin(angle), speed * across * math.cos(angle)
+    elif motion == "random":
+        ball.motion, ball.speed, ball.stops_after_s = "random", 0.10, float(rng.uniform(2.0, 5.0))
     balls = [ball]
     if config.parameters.get("REAR", 0):
         rear_angle = math.pi + rng.uniform(-0.6, 0.6) * camera.HFOV / 2  # in the rear camera's view
         rear = Ball(-0.08 + 1.2 * math.cos(rear_angle), 1.2 * math.sin(rear_angle), BALL_RADIUS_M, REAR_RGB, "line")
         rear.vx, rear.vy = 0.0, 0.12 * across
         balls.append(rear)
-    for _ in range(rng.integers(0, 3)):
-        where, far = rng.uniform(-math.pi, math.pi), rng.uniform(1.5, 3.0)
-        if abs(math.remainder(where - angle, 2 * math.pi)) < 0.5:
+    for _ in range(rng.integers(0, 4)):
+        where, far = rng.uniform(-math.pi, math.pi), rng.uniform(1.2, 3.0)
+        if abs(math.remainder(where - angle, 2 * math.pi)) < 0.3:
             continue  # not in front of the target
         rgb = DISTRACTOR_RGB[rng.integers(len(DISTRACTOR_RGB))]
         balls.append(Ball(far * math.cos(where), far * math.sin(where), BALL_RADIUS_M, rgb))
-    drawn = float(rng.uniform(0.85, 1.1))
-    world = World(Robot(drive=drive or DriveModel()), balls, drawn if lighting is None else lighting,
-                  np.random.default_rng([seed, index, 1]))
+    drawn = float(rng.uniform(0.6, 1.3))
+    robot = Robot(drive=drive or DriveModel(), faults=faults or Faults())
+    world = World(robot, balls, drawn if lighting is None else lighting, np.random.default_rng([seed, index, 1]))
     return Scene(index, seed, kind, world)
 
 
@@ -105,11 +150,15 @@ class SceneResult:
     seed: int
     kind: str
     reached: bool
-    time_to_reach_s: float | None
+    time_to_reach_s: float | None  # when it had been at rest in the band, facing the ball, for REST_S
     frames: int
     simulated_s: float
     wall_s: float
-    final_distance_m: float
+    final_distance_m: float  # front camera to ball centre, at the end
+    final_bearing_deg: float  # the ball from the robot's axis, at the end
+    closest_m: float  # the axle's nearest to the ball's centre
+    collided: bool  # nearer than StopBand.closest_m: it ran into the ball
+    stayed: bool | None  # once reached, it stayed at rest in the band, facing the ball, for HOLD_S (None: not reached)
     travelled_m: float
     rear_bearing_error_deg: float | None
     in_view_share: float  # of the frames after SETTLE_S, those with the ball inside the front cameras' view
@@ -135,10 +184,13 @@ def run_scene(config: RtlConfig, scene: Scene, record_pictures: bool = False,
     mounts = camera.mounts(config.parameters["FRONT"], config.parameters.get("REAR", 0))
     target = world.balls[0]
     rear_ball = world.balls[1] if config.parameters.get("REAR", 0) else None
-    reach = reach_distance(config)
+    band = stop_band(config)
     path, balls, pictures, rear_errors, in_view, pans = [], [[] for _ in world.balls], [], [], [], []
     half_view = camera.HFOV / 2 * config.parameters["FRONT"]
     reached_at: float | None = None
+    stayed: bool | None = None
+    resting_since: float | None = None
+    closest = math.inf
     start = time.perf_counter()
     frames = 0
     now = 0.0
@@ -169,16 +221,40 @@ def run_scene(config: RtlConfig, scene: Scene, record_pictures: bool = False,
                 in_view.append(abs(camera.bearing(robot, camera.FRONT, target)) < half_view)
                 if rear_ball is not None:
                     rear_errors.append(abs(math.degrees(camera.bearing(robot, mounts[-1], rear_ball))))
-            if reached_at is None and front_distance(robot, target) <= reach:
-                reached_at = now
-                if stop_when_reached:
+            closest = min(closest, math.hypot(target.x - robot.x, target.y - robot.y))
+            if closest < band.closest_m:
+                break  # it ran into the ball
+            at_rest = robot.wheel_speed_dps() < REST_DPS and not target.moving
+            resting_since = (resting_since if resting_since is not None else now) if at_rest else None
+            rested = now - resting_since if resting_since is not None else 0.0
+            in_band = band.holds(front_distance(robot, target), camera.bearing(robot, camera.FRONT, target))
+            if reached_at is not None and stayed is not None:
+                stayed = stayed and at_rest and in_band
+                if stop_when_reached and now >= reached_at + HOLD_S:
                     break
+            if reached_at is None and rested >= REST_S and in_band:
+                reached_at, stayed = now, True
+            if stop_when_reached and not in_band and _settled(path, target.moving):
+                break  # settled elsewhere
     travelled = sum(math.hypot(b[0] - a[0], b[1] - a[1]) for a, b in pairwise(path))
-    return SceneResult(scene.index, scene.seed, scene.kind, reached_at is not None, reached_at, frames, now,
-                       time.perf_counter() - start, front_distance(robot, target), travelled,
+    collided = closest < band.closest_m
+    return SceneResult(scene.index, scene.seed, scene.kind, reached_at is not None and not collided, reached_at,
+                       frames, now, time.perf_counter() - start, front_distance(robot, target),
+                       math.degrees(camera.bearing(robot, camera.FRONT, target)), closest, collided, stayed,
+                       travelled,
                        statistics.fmean(rear_errors) if rear_errors else None,
                        statistics.fmean(in_view) if in_view else 1.0, path, balls, pictures, pans,
                        [ball.rgb for ball in world.balls])
+
+
+def _settled(path: Sequence[tuple[float, float, float]], ball_moving: bool) -> bool:
+    """Whether the robot stayed in place over the last SETTLED_S (its path, a pose a frame) by a ball at rest."""
+    frames = math.ceil(SETTLED_S / FRAME_SECONDS)
+    if ball_moving or len(path) <= frames:
+        return False
+    x, y, heading = path[-1]
+    return all(math.hypot(px - x, py - y) <= SETTLED_M and abs(math.remainder(ph - heading, 2 * math.pi)) <= SETTLED_RAD
+               for px, py, ph in path[-frames - 1:])
 
 
 def run_scenes(config: RtlConfig, scenes: Sequence[Scene], jobs: int = 2,
@@ -216,16 +292,11 @@ def summarize(results: Sequence[SceneResult], wall_s: float) -> Summary:
                    statistics.fmean(rear) if rear else None)
 
 
-def scenes_of(config: RtlConfig, count: int, seed: int, kind: str, drive: DriveModel | None = None,
-              lighting: float | None = None, time_limit_s: float | None = None) -> list[Scene]:
-    scenes = [make_scene(config, seed, index, kind, drive, lighting) for index in range(count)]
+def scenes_of(config: RtlConfig, count: int, seed: int, kind: str = "mixed", drive: DriveModel | None = None,
+              lighting: float | None = None, time_limit_s: float | None = None,
+              faults: Faults | None = None, distances: tuple[float, float] | None = None) -> list[Scene]:
+    scenes = [make_scene(config, seed, index, kind, drive, lighting, faults=faults, distances=distances)
+              for index in range(count)]
     for scene in scenes:
         scene.time_limit_s = time_limit_s or scene.time_limit_s
     return scenes
-
-
-def corner_scenes(config: RtlConfig, seed: int, kind: str = "still") -> list[Scene]:
-    """The corners of the drawn starts and the middle of each edge: nearest and farthest, dead ahead and at either
-    edge of the drawn bearings (six scenes): the extremes of the random starts, few enough for the suite."""
-    starts = [(d, b) for d in START_DISTANCES_M for b in (START_BEARINGS[0], 0.0, START_BEARINGS[1])]
-    return [make_scene(config, seed, index, kind, start=start) for index, start in enumerate(starts)]

@@ -8,11 +8,16 @@ bytes, it plays them on the pins and hands back the GoPiGo3 link's SPI messages.
 
 - DISPLAY=0: the VGA screen reads the frame buffer and feeds nothing back, so the loop leaves it out (and
   the evaluation it costs every cycle). ``--param DISPLAY=1`` puts it back.
-- Compressed camera timing: the blanking of :meth:`Timing.small` (the app benches run the capture RTL at it), and
-  the source lines ov7670_capture drops (all but every SCALE-th) cut to DROPPED_LINE_BYTES bytes. A frame then
-  takes 165,248 cycles instead of 799,680 (follower_2cam); the capture keeps the same pixels, which
-  tests/sim/test_harness.py checks against whole lines. The world still moves a whole sensor frame period
-  (FRAME_SECONDS) per frame, so the robot's dynamics are those of the real 30 fps camera.
+- The sensor scales: the board builds take the OV7670's 640x480 and keep every SCALE-th pixel of every SCALE-th
+  line in the FPGA (ov7670_capture); the loop's model takes the sensor's output at the app's frame size, as the
+  sensor's own QVGA and QQVGA modes give it (SRC_WIDTH x SRC_HEIGHT the frame, SCALE 1). The rest of the RTL is
+  the same and sees the same pixels, so it sends the same messages, which tests/sim/test_harness.py checks against
+  the app's own SCALE (``RtlConfig.sensor_scaled=False``); the decimation is the camera benches'. A frame then
+  takes a quarter of the cycles at 160x120 and half at 320x240.
+- Compressed camera timing: the blanking of :meth:`Timing.small` (the app benches run the capture RTL at it), and,
+  at the app's own SCALE, the source lines ov7670_capture drops cut to DROPPED_LINE_BYTES bytes (the capture keeps
+  the same pixels, which tests/sim/test_harness.py checks against whole lines). The world still moves a whole
+  sensor frame period (FRAME_SECONDS) per frame, so the robot's dynamics are those of the real 30 fps camera.
 
 The model is built once per parameter set (``build/closed_loop/<app>-<key>``, the key a hash of every input),
 by default with gcc's profile-guided optimization trained on a few frames: 1.5x faster (41 instead of 27 frames/s
@@ -97,8 +102,9 @@ class RtlConfig:
     """One app's model: its Verilog parameters, and what the harness needs to know of them."""
 
     app: str
-    parameters: Mapping[str, int] = field(default_factory=dict)
+    parameters: Mapping[str, int] = field(default_factory=dict)  # the app's, as its board target sets them
     profiled: bool = True  # see ModelSpec
+    sensor_scaled: bool = True  # the sensor gives the frame size (SCALE 1), not the FPGA (see the module's doc)
 
     @property
     def cameras(self) -> int:
@@ -110,11 +116,23 @@ class RtlConfig:
 
     @property
     def width(self) -> int:
-        return SOURCE_WIDTH // self.scale
+        return self.parameters.get("SRC_WIDTH", SOURCE_WIDTH) // self.scale
 
     @property
     def height(self) -> int:
-        return SOURCE_HEIGHT // self.scale
+        return self.parameters.get("SRC_HEIGHT", SOURCE_HEIGHT) // self.scale
+
+    @property
+    def model_parameters(self) -> dict[str, int]:
+        """The model's parameters: the app's, with the sensor giving the frame size where ``sensor_scaled``."""
+        if not self.sensor_scaled:
+            return dict(self.parameters)
+        return {**self.parameters, "SRC_WIDTH": self.width, "SRC_HEIGHT": self.height, "SCALE": 1}
+
+    @property
+    def harness_scale(self) -> int:
+        """How many source pixels and lines the harness plays for each of the frame's."""
+        return 1 if self.sensor_scaled else self.scale
 
 
 def app_config(app: str, overrides: Mapping[str, int] | None = None, profiled: bool = True) -> RtlConfig:
@@ -138,8 +156,8 @@ def app_config(app: str, overrides: Mapping[str, int] | None = None, profiled: b
 
 def harness_arguments(config: RtlConfig, dropped_line_bytes: int = DROPPED_LINE_BYTES) -> list[str]:
     t = TIMING
-    return [str(n) for n in (config.cameras, config.width, config.height, config.scale, t.h_blank, t.vsync_lines,
-                             t.back_porch_lines, t.front_porch_lines, dropped_line_bytes)]
+    return [str(n) for n in (config.cameras, config.width, config.height, config.harness_scale, t.h_blank,
+                             t.vsync_lines, t.back_porch_lines, t.front_porch_lines, dropped_line_bytes)]
 
 
 def training_frames(config: RtlConfig) -> bytes:
@@ -248,7 +266,7 @@ def _profile(spec: ModelSpec, objects: Path, env: Mapping[str, str]) -> None:
 
 
 def model_spec(config: RtlConfig, dropped_line_bytes: int = DROPPED_LINE_BYTES) -> ModelSpec:
-    return ModelSpec(config.app, "follower", config.parameters, HARNESS,
+    return ModelSpec(config.app, "follower", config.model_parameters, HARNESS,
                      tuple(harness_arguments(config, dropped_line_bytes)), lambda: training_frames(config),
                      config.profiled)
 

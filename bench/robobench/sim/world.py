@@ -33,12 +33,24 @@ class DriveModel:
     servo_dps: float = 600.0
 
 
+@dataclass(frozen=True)
+class Faults:
+    """Robots wired wrong, for the tests that a wrong robot fails the loop (not a --world setting): the motors
+    swapped left for right, both motors' polarity reversed, or a drive that cannot turn a wheel backwards (it takes
+    the command's magnitude)."""
+
+    swapped: bool = False
+    reversed: bool = False
+    no_reverse: bool = False
+
+
 @dataclass
 class Robot:
     x: float = 0.0
     y: float = 0.0
     heading: float = 0.0
     drive: DriveModel = field(default_factory=DriveModel)
+    faults: Faults = field(default_factory=Faults)
     wheel_dps: list[float] = field(default_factory=lambda: [0.0, 0.0])  # left, right: what the wheels turn at
     target_dps: list[float] = field(default_factory=lambda: [0.0, 0.0])  # what the board was told
     pan: float = 0.0  # the rear servo's angle, positive toward the rear camera's right
@@ -50,12 +62,20 @@ class Robot:
             value = float(command.value)  # type: ignore[arg-type]
             if command.kind == gopigo3.SET_MOTOR_PWM:
                 value = 0.0 if value == -128 else value / 100 * self.drive.limit_dps
-            for wheel, mask in enumerate((gopigo3.MOTOR_LEFT, gopigo3.MOTOR_RIGHT)):
+            value = -value if self.faults.reversed else value
+            value = abs(value) if self.faults.no_reverse else value
+            masks = (gopigo3.MOTOR_RIGHT, gopigo3.MOTOR_LEFT) if self.faults.swapped else \
+                (gopigo3.MOTOR_LEFT, gopigo3.MOTOR_RIGHT)
+            for wheel, mask in enumerate(masks):
                 if command.port & mask:
                     self.target_dps[wheel] = max(-self.drive.limit_dps, min(self.drive.limit_dps, value))
         elif command.kind == gopigo3.SET_SERVO:
             us = float(command.value)  # type: ignore[arg-type]
             self.pan_target = (us - SERVO_CENTER_US) / SERVO_RANGE_US * math.pi / 2
+
+    def wheel_speed_dps(self) -> float:
+        """The faster wheel's speed, either way: how far the robot is from rest."""
+        return max(abs(dps) for dps in self.wheel_dps)
 
     def advance(self, seconds: float) -> None:
         """Move for ``seconds``: the wheels' lag solved exactly, the pose integrated in small steps."""
@@ -82,8 +102,9 @@ class Robot:
 
 @dataclass
 class Ball:
-    """A ball on the floor: a colour (8-bit RGB), a radius, and how it moves: ``still``, ``line`` (a constant
-    velocity) or ``random`` (a velocity that wanders, at most ``speed``)."""
+    """A ball on the floor: a colour (8-bit RGB), a radius, and how it moves: ``still``, ``line`` (a velocity that
+    rolling friction slows by ``deceleration`` m/s^2 until it stops) or ``random`` (a velocity that wanders, at most
+    ``speed``, until ``stops_after_s``)."""
 
     x: float
     y: float
@@ -93,17 +114,33 @@ class Ball:
     vx: float = 0.0
     vy: float = 0.0
     speed: float = 0.0
+    deceleration: float = 0.0
+    stops_after_s: float = math.inf
+    age_s: float = 0.0
 
     def advance(self, seconds: float, rng: np.random.Generator) -> None:
+        self.age_s += seconds
         if self.motion == "random":
-            self.vx += rng.normal(0, self.speed) * seconds * 2
-            self.vy += rng.normal(0, self.speed) * seconds * 2
+            if self.age_s >= self.stops_after_s:
+                self.vx = self.vy = 0.0
+            else:
+                self.vx += rng.normal(0, self.speed) * seconds * 2
+                self.vy += rng.normal(0, self.speed) * seconds * 2
+                norm = math.hypot(self.vx, self.vy)
+                if norm > self.speed:
+                    self.vx, self.vy = self.vx * self.speed / norm, self.vy * self.speed / norm
+        elif self.motion == "line" and self.deceleration:
             norm = math.hypot(self.vx, self.vy)
-            if norm > self.speed:
-                self.vx, self.vy = self.vx * self.speed / norm, self.vy * self.speed / norm
+            if norm > 0:
+                slower = max(0.0, norm - self.deceleration * seconds) / norm
+                self.vx, self.vy = self.vx * slower, self.vy * slower
         if self.motion != "still":
             self.x += self.vx * seconds
             self.y += self.vy * seconds
+
+    @property
+    def moving(self) -> bool:
+        return self.motion != "still" and (self.vx != 0.0 or self.vy != 0.0)
 
 
 @dataclass
@@ -112,6 +149,7 @@ class World:
     balls: list[Ball]
     lighting: float = 1.0  # scales every colour the cameras see
     rng: np.random.Generator = field(default_factory=lambda: np.random.default_rng(0))
+    exposure: dict = field(default_factory=dict)  # each camera's (its mount's) automatic exposure gain, camera.py
 
     def advance(self, seconds: float) -> None:
         self.robot.advance(seconds)

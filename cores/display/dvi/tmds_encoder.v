@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // tmds_encoder: one TMDS channel of DVI 1.0 (section 3.2.2, the encoding algorithm): during the data period (de
 // high) the 8 data bits become a 10-bit character with few transitions (XOR or XNOR chain, bit 8 says which) and,
-// by choosing whether to invert bits 7:0 (bit 9 says so), a running disparity that stays within +-10 bits; during
+// by choosing whether to invert bits 7:0 (bit 9 says so), a running disparity that the algorithm keeps within +-8
+// bits (tests/models/tmds.py says why; the DVI bench checks every lane against that bound); during
 // the control period (de low) the two control bits become one of the four control tokens and the disparity count
 // restarts at zero. q is sent bit 0 first. One clock of latency: q is registered.
 //
