@@ -76,7 +76,7 @@ module self_balancing #(
 
     wire signed [15:0] drive;
     wire               drive_valid;
-    wire [15:0]        setpoint;
+    reg  [15:0]        setpoint;
     pd_ctrl #(.GW(GW), .SHIFT(SHIFT), .OW(16), .LIMIT(PERIOD)) law (
         .clk(clk), .rst(rst), .angle_int(angle_int), .angle_dec(angle_dec), .angle_valid(angle_valid),
         .setpoint(setpoint), .kp(KP[GW-1:0]), .kd(KD[GW-1:0]), .u(drive), .u_valid(drive_valid)
@@ -91,7 +91,11 @@ module self_balancing #(
         else if (drive_valid) speed_sum <= speed_sum + {{SPEED_SHIFT{drive[15]}}, drive} - {{SPEED_SHIFT{speed[15]}}, speed};
     end
     wire signed [15:0] lean = (SPEED_LOOP != 0) ? (speed >>> LEAN_SHIFT) : 16'sd0;
-    assign setpoint = SETPOINT[15:0] + lean;
+    // Registered: the set point moves once a sample, so the sum stays out of the PD law's own paths.
+    always @(posedge clk) begin
+        if (rst) setpoint <= SETPOINT[15:0];
+        else setpoint <= SETPOINT[15:0] + lean;
+    end
 
     wire right_dir;
     mc33926_drive #(.CLK_HZ(CLK_HZ), .PWM_HZ(PWM_HZ), .WIDTH(16)) left (
