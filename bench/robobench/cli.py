@@ -180,6 +180,12 @@ def command_measure_fps(args: argparse.Namespace, project: Project) -> int:
     return measure(args.scenes, args.seed, args.reports or project.own_reports)
 
 
+def command_measure_readers(args: argparse.Namespace, project: Project) -> int:
+    from robobench.measure_readers import measure
+
+    return measure(args.corpus or project.root / "tests" / "fixtures" / "reports", args.reports or project.own_reports)
+
+
 def command_program(args: argparse.Namespace, project: Project) -> int:
     from robobench.program import program
 
@@ -448,6 +454,14 @@ def parser() -> argparse.ArgumentParser:
     fps.add_argument("--reports", type=DIRECTORY, metavar="DIR",
                      help="where sim/fps.md goes (default: the project's reports/, committed)")
     fps.set_defaults(func=command_measure_fps)
+    readers = measures.add_parser("readers", help="the readers on the corpus of real reports: the share of its "
+                                                  "hand-read figures read right (reports/readers.md)")
+    readers.add_argument("--corpus", type=DIRECTORY, metavar="DIR",
+                         help="the corpus: reports, HEADLINES.tsv and SOURCES.tsv (default: the project's "
+                              "tests/fixtures/reports)")
+    readers.add_argument("--reports", type=DIRECTORY, metavar="DIR",
+                         help="where readers.md goes (default: the project's reports/, committed)")
+    readers.set_defaults(func=command_measure_readers)
 
     board = commands.add_parser("program", help="build an app for a board and program the board (openFPGALoader)",
                                 description="Build APP's board target (fusesoc run --build, into fusesoc's own work "

@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import csv
 import json
 import subprocess
 import sys
@@ -24,7 +25,11 @@ CONTRACT_KEYS = {"file", "tool", "tool_version", "device", "family", "resource",
 
 def test_parse_json_lines_carry_the_contract_keys(fixture_text) -> None:
     fixture_text("quartus/quartus18.1.1_cyclone10lp_10cl025_cyc1000.fit.summary")  # a missing fixture fails by name
-    said = robobench("parse", str(FIXTURES / "quartus"), str(FIXTURES / "icetime"), "--json")
+    # the corpus's files that the readers refuse, rightly or not yet (HEADLINES.tsv), are the corpus test's
+    rows = list(csv.DictReader((FIXTURES / "HEADLINES.tsv").open(newline=""), delimiter="\t"))
+    refused = {row["file"] for row in rows if row["class"] == "refused" or row["read"] == "wrong"}
+    quartus = [str(p) for p in sorted((FIXTURES / "quartus").iterdir()) if f"quartus/{p.name}" not in refused]
+    said = robobench("parse", *quartus, str(FIXTURES / "icetime"), "--json")
     assert said.returncode == 0, said.stderr
     records = [json.loads(line) for line in said.stdout.splitlines()]
     assert all(set(r) >= CONTRACT_KEYS for r in records)

@@ -13,6 +13,7 @@ import pytest
 
 from repository import REPOSITORY
 from robobench.errors import ParseError
+from robobench.measure_readers import read_headlines
 from robobench.parsers.builddir import read_build_directory
 from robobench.parsers.common import ReportNote
 from robobench.parsers.detect import parse_paths, parse_text
@@ -436,7 +437,8 @@ def test_the_gatemate_log_says_its_utilisation_precedes_the_repacking(fixture_te
 def test_every_fixture_is_covered(fixture_text) -> None:
     sources, _ = fixture_text("SOURCES.tsv")
     listed = {"/".join(line.split("\t")[:2]) for line in sources.splitlines()[1:] if line.strip()}
-    assert listed - set(HEADLINES) == {"radiant/radiant2024.1_ice40up5k_lab7_impl_1.twr", GOWIN_OUT_OF_BSRAM,
+    corpus = {figure.file for figure in read_headlines(REPOSITORY / "tests" / "fixtures" / "reports" / "HEADLINES.tsv")}
+    assert listed - set(HEADLINES) - corpus == {"radiant/radiant2024.1_ice40up5k_lab7_impl_1.twr", GOWIN_OUT_OF_BSRAM,
                                        ICE40_ROUTED, GATEMATE_ROUTED, ICECUBE2_ROUTER}
 
 
