@@ -83,7 +83,7 @@ YOSYS_XC7: dict[str, ClassUnit] = {
     "SRLC32E": ("lutram", "LUT6"),
     "RAMB18E1": ("bram", "RAMB18"),
     "RAMB36E1": ("bram", "RAMB36"),
-    "DSP48E1": ("dsp", "DSP48"),
+    "DSP48E1": ("dsp", "DSP48E1"),
     "BUFG": ("clock_buffer", "BUFG"),
     "BUFGCTRL": ("clock_buffer", "BUFG"),
     "MMCME2_BASE": ("pll", "MMCM"),
@@ -211,6 +211,27 @@ GOWIN_EDA: dict[str, ClassUnit] = {
     "PRIMARY": ("clock_buffer", "PRIMARY"),
     "LW": ("clock_buffer", "LW"),
     "GCLK_PIN": ("io", "GCLK pin"),
+    # GOWIN EDA 1.8's names: plurals, "CFU Logics" for the LUTs and ALUs together, DSP macros (two a DSP block)
+    "CFU Logics": ("logic", "LUT4"),
+    "LUTs": ("logic", "LUT4"),
+    "ALUs": ("carry", "ALU"),
+    "Registers": ("ff", "FF+IO register"),
+    "Logic Registers": ("ff", "FF"),
+    "I/O Registers": ("ff", "IO register"),
+    "CLSs(used)": ("logic", "CLS"),
+    "CLSs(ideal)": ("other", "CLS (ideal)"),
+    "I/O Ports": ("io", "port"),
+    "I/O Bufs": ("io", "IOB"),
+    "Input Bufs": ("io", "IOB"),
+    "Output Bufs": ("io", "IOB"),
+    "Inout Bufs": ("io", "IOB"),
+    "Iologics": ("other", "IO logic"),
+    "BSRAMs": ("bram", "BSRAM"),
+    "DSP macros": ("dsp", "DSP macro"),
+    "PLLs": ("pll", "PLL"),
+    "DLLs": ("other", "DLL"),
+    "DCSs": ("clock_buffer", "DCS"),
+    "DQCEs": ("clock_buffer", "DQCE"),
 }
 
 # iCE40 flip-flops come in a dozen flavours (SB_DFF, SB_DFFE, SB_DFFESR, ...), PLLs in five: one rule each.
@@ -238,6 +259,9 @@ DIAMOND: dict[str, ClassUnit] = {
     "Number of replicated LUT4s": ("logic", "LUT4"),
     "Number used as shift registers": ("logic", "LUT4"),
     "Number of PIO sites used": ("io", "PIO"),
+    "Number of external PIOs": ("io", "PIO"),  # MachXO
+    "Number of PFU registers": ("ff", "FF"),  # MachXO: no PIO registers
+    "Total number of LUT4s": ("logic", "LUT4"),  # Diamond 1 and 2: the total after its breakdown
     "Number of IO sites used": ("io", "PIO"),
     "Number of block RAMs": ("bram", "DP16KD"),
     "Number of EBRs": ("bram", "RAM4K"),
@@ -344,7 +368,7 @@ VIVADO: dict[str, ClassUnit] = {
     "Block RAM Tile": ("bram", "RAMB36 tile"),
     "RAMB36/FIFO": ("bram", "RAMB36"),
     "RAMB18": ("bram", "RAMB18"),
-    "DSPs": ("dsp", "DSP48"),
+    "DSPs": ("dsp", "DSP48E1"),  # the 7 series' slice; UltraScale's is the DSP48E2 (the reader says which)
     "Bonded IOB": ("io", "IOB"),
     "BUFGCTRL": ("clock_buffer", "BUFG"),
     "BUFG": ("clock_buffer", "BUFG"),
@@ -361,7 +385,7 @@ VIVADO: dict[str, ClassUnit] = {
     "CLBM": ("logic", "CLB"),
     # the same blocks again, by primitive, under the count they make up
     **{f"RAMB{size}E{series} only": ("bram", f"RAMB{size}") for size in (18, 36) for series in (1, 2)},
-    **{f"DSP48E{series} only": ("dsp", "DSP48") for series in (1, 2)},
+    **{f"DSP48E{series} only": ("dsp", f"DSP48E{series}") for series in (1, 2)},
     # UltraScale and UltraScale+: CLB names, the 8-bit carry, UltraRAM (a 288-Kbit block of its own) and clocking
     "F9 Muxes": ("logic", "MUXF9"),
     "CARRY4": ("carry", "CARRY4"),
@@ -404,6 +428,24 @@ ISE: dict[str, ClassUnit] = {
     "Number of PLL_ADVs": ("pll", "PLL"),
     "Number of DSP48A1s": ("dsp", "DSP48A1"),
     "Number of MULT18X18SIOs": ("dsp", "MULT18X18"),
+    "Number of Slices": ("logic", "SLICE"),
+    "Number of Slice LUTS": ("logic", "LUT6"),  # PAR's spelling on Virtex-5
+    "Number of Slice LUT-Flip Flop pairs": ("logic", "LUT-FF pair"),
+    "Number of External IOBs": ("io", "IOB"),
+    "Number of RAMB36E1/FIFO36E1s": ("bram", "RAMB36E1"),
+    "Number of RAMB18E1/FIFO18E1s": ("bram", "RAMB18E1"),
+    "Number of BlockRAM/FIFO": ("bram", "RAMB36"),  # Virtex-5's 36-kbit block
+    "Number of RAMB36_EXPs": ("bram", "RAMB36"),
+    "Number of BRAMs": ("bram", "RAMB16"),  # XST on Spartan-3
+    "Number of DSP48E1s": ("dsp", "DSP48E1"),
+    "Number of DSP48Es": ("dsp", "DSP48E"),
+    "Number of BUFG/BUFGCTRLs": ("clock_buffer", "BUFG"),
+    "Number of BUFG/BUFGCTRL/BUFHCEs": ("clock_buffer", "BUFG"),
+    "Number of BUFGs": ("clock_buffer", "BUFG"),
+    "Number of GCLKs": ("clock_buffer", "BUFG"),
+    "Number of DCM_ADVs": ("pll", "DCM"),
+    "Number of PLLE2_ADVs": ("pll", "PLL"),
+    "Number of MMCME2_ADVs": ("pll", "MMCM"),
 }
 
 # Quartus fitter and flow summaries.
@@ -463,11 +505,11 @@ DIES: dict[str, dict[ClassUnit, int]] = {
     "iCE40UP5K": {("logic", "LC"): 5280, ("logic", "LUT4"): 5280, ("ff", "FF"): 5280,
                   ("bram", "RAM4K"): 30, ("bram", "SPRAM"): 4, ("dsp", "MAC16"): 8, ("pll", "PLL"): 1},
     "XC7A100T": {("logic", "LUT6"): 63400, ("ff", "FF"): 126800, ("bram", "RAMB36 tile"): 135,
-                 ("bram", "RAMB18"): 270, ("dsp", "DSP48"): 240},
+                 ("bram", "RAMB18"): 270, ("dsp", "DSP48E1"): 240},
     "XC7Z010": {("logic", "LUT6"): 17600, ("ff", "FF"): 35200, ("bram", "RAMB36 tile"): 60,
-                ("bram", "RAMB18"): 120, ("dsp", "DSP48"): 80},
+                ("bram", "RAMB18"): 120, ("dsp", "DSP48E1"): 80},
     "XC7Z020": {("logic", "LUT6"): 53200, ("ff", "FF"): 106400, ("bram", "RAMB36 tile"): 140,
-                ("bram", "RAMB18"): 280, ("dsp", "DSP48"): 220},
+                ("bram", "RAMB18"): 280, ("dsp", "DSP48E1"): 220},
     # Gowin's GW2AR-18 and GW1NR-9 data sheets (with the boards' Sipeed data sheets): S-SRAM is LUT RAM bits.
     "GW2AR-18": {("logic", "LUT4"): 20736, ("ff", "FF"): 15552, ("carry", "ALU"): 15552, ("bram", "BSRAM"): 46,
                  ("bram", "bit"): 46 * 18432, ("lutram", "bit"): 41472, ("dsp", "MULT18X18"): 48, ("pll", "PLL"): 2},
@@ -516,6 +558,11 @@ FAMILY_OF_DIE = [
     (re.compile(r"^iCE40"), "iCE40"),
     (re.compile(r"^LCMXO2"), "MachXO2"),
     (re.compile(r"^LCMXO3"), "MachXO3"),
+    (re.compile(r"^L[AC]MXO\d"), "MachXO"),
+    (re.compile(r"^LFE2"), "ECP2"),
+    (re.compile(r"^LFE3"), "ECP3"),
+    (re.compile(r"^LFXP2"), "XP2"),
+    (re.compile(r"^LIF-MD"), "CrossLink"),
     (re.compile(r"^XC7A"), "Artix-7"),
     (re.compile(r"^XC7Z"), "Zynq-7000"),
     (re.compile(r"^XC7K"), "Kintex-7"),
@@ -539,8 +586,13 @@ PART_PATTERNS = [
     # LFE5U-85F-6BG381C, LFE5UM-45F-8BG381C, LFE5UM5G-85F-8BG381I: the M/5G variants share the die's fabric.
     re.compile(r"^(?P<die>LFE5U)(?:M5G|M)?(?P<size>-\d+F)(?:-\d?(?P<package>[A-Z]{2}\d+)[CI]?)?$", re.I),
     # LCMXO2-4000HC-4BG256C, LCMXO3LF-6900C-5BG256C: the die keeps its voltage letters (HC, HE, ZE, C, E)
-    re.compile(r"^(?P<die>LCMXO(?:2|3LF|3L|3D)-\d+(?:HC|HE|ZE|C|E)?)(?:-\d(?P<package>[A-Z]+\d+)[CI]?)?$", re.I),
+    re.compile(r"^(?P<die>LCMXO(?:2|3LF|3L|3D)-\d+(?:HC|HE|ZE|C|E)?)(?:-\d?(?P<package>[A-Z]+\d+)[CI]?)?$", re.I),
+    re.compile(r"^(?P<die>LCMXO(?:2|3LF|3L|3D)-\d+(?:HC|HE|ZE|C|E))(?P<package>[A-Z]+\d+)$", re.I),  # Diamond 1's map
     re.compile(r"^(?P<die>iCE40[A-Z]{2}\d+K)(?:-(?P<package>[A-Z]+\d+))?$", re.I),
+    # Diamond's older families, as its map report prints die and package run together: LFE2-35EFPBGA484,
+    # LFE3-35EAFPBGA484, LFXP2-17EPQFP208, LAMXO2280ETQFP100, LIF-MD6000CTFBGA80 (or with a speed: LFE2-35E-6FG484)
+    re.compile(r"^(?P<die>LFE2M?-\d+S?E|LFE3-\d+EA?|LFXP2-\d+E|L[AC]MXO\d+[CE]|LIF-MD\d+)"
+               r"(?:-\d)?(?P<package>[A-Z]+\d+)?[CI]?$", re.I),
     # xc7a100tcsg324-1; Vivado's timing summary drops the "xc" and puts a dash before the package: 7z020-clg484
     re.compile(r"^(?:XC)?(?P<die>7[AKVZS][XH]?\d+T?)-?(?P<package>[A-Z]+\d+)?(?:-\d\w*)?$", re.I),
     # UltraScale(+): xczu48dr-ffvg1517-2-e, xczu3egsbva484-1, xcvu9p-flga2104-2L-e, xcku040-ffva1156-2-e

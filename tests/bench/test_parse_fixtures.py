@@ -595,7 +595,8 @@ def test_ultrascale_names_have_their_classes(fixture_text) -> None:
     assert classes["Block RAM Tile"] == ("bram", "RAMB36 tile", 66.5, 1080, None)
     # one block, counted once: RAMB36E2 only is the same 66 as its RAMB36/FIFO
     assert classes["RAMB36E2 only"] == ("bram", "RAMB36", 66, None, "RAMB36/FIFO")
-    assert classes["DSP48E2 only"] == ("dsp", "DSP48", 376, None, "DSPs")
+    assert classes["DSP48E2 only"] == ("dsp", "DSP48E2", 376, None, "DSPs")
+    assert classes["DSPs"][:2] == ("dsp", "DSP48E2")  # UltraScale's slice, not the 7 series' DSP48E1
     assert classes["CLB"] == ("logic", "CLB", 6856, 53160, None)  # the packed unit: CLBs the placer filled
     assert classes["CLBM"] == ("logic", "CLB", 4759, None, "CLB")
     assert {name: classes[name][:3] for name in ("BUFGCE", "BUFG_GT", "BUFG_PS", "MMCM", "PLL")} == {

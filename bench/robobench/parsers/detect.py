@@ -84,6 +84,8 @@ READERS = [
            lattice.parse_trace_report, _lattice_top),
     Reader("ISE map report", lambda n, h: ise.TITLE in h[:300], ise.parse_map_report,
            _named(rf"{ise.TITLE} '([^']+)'")),
+    Reader("ISE place-and-route report", lambda n, h: bool(ise.PAR.match(h)), ise.parse_par_report),
+    Reader("XST synthesis report", lambda n, h: bool(ise.XST.match(h)), ise.parse_xst_report),
     Reader("ISE timing report", lambda n, h: bool(re.search(r"^Release \d+\.\d+ Trace\b", h[:300], re.M)),
            ise.parse_trace_report),
     Reader("Vivado utilization", lambda n, h: "| Tool Version : Vivado" in h and "Utilization Design Information" in h,
@@ -93,10 +95,12 @@ READERS = [
     Reader("Quartus fitter summary", lambda n, h: h.startswith("Fitter Status :") or h.startswith("Flow report for")
            or h.startswith("Fitter report for"), quartus.parse_fit_summary,
            _named(r"^;?\s*Top-level Entity Name\s*[:;]\s*([^\s;]+)")),
+    Reader("Quartus synthesis summary", lambda n, h: h.startswith(quartus.SYNTHESIS_STATUS),
+           quartus.parse_synthesis_summary, _named(r"^Top-level Entity Name\s*:\s*(\S+)")),
     Reader("Quartus timing report", lambda n, h: "Timing Analyzer report for" in h[:200] or
            "TimeQuest Timing Analyzer report for" in h[:200], quartus.parse_timing_report),
     Reader("GOWIN EDA place-and-route report", lambda n, h: "Gowin Semiconductor Corporation" in h[:200]
-           and gowin.TITLE in h, gowin.parse_pnr_report),
+           and bool(gowin.TITLE_LINE.search(h)), gowin.parse_pnr_report),
     Reader("GOWIN EDA timing report", lambda n, h: gowin.TIMING_TITLE in h[:400]
            and "Gowin Semiconductor Corporation" in h, gowin.parse_timing_report),
     Reader("iCEcube2 placer log", lambda n, h: icecube2.TITLE in h, icecube2.parse_placer_log),
@@ -107,7 +111,8 @@ READERS = [
     Reader("Synplify log", lambda n, h: bool(icecube2.SYNPLIFY_TITLE.match(h)), icecube2.parse_synplify_srr),
     Reader("icetime report", lambda n, h: icetime.TITLE in h[:300], icetime.parse_report),
 ]
-REPORT_SUFFIXES = ".mrp .par .twr .srr .rpt .rpt.txt .summary .log _stat.json report.json routed.json _tr_content.html"
+REPORT_SUFFIXES = (".mrp .par .twr .srr .syr .rpt .rpt.txt .summary .log _stat.json report.json routed.json "
+                   "_tr_content.html")
 REPORT_NAMES = re.compile("(" + "|".join(map(re.escape, REPORT_SUFFIXES.split())) + ")$")
 
 

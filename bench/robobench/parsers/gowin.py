@@ -18,21 +18,26 @@ from robobench.parsers.common import CTIME, RecordMaker, iso_date, report_lines,
 from robobench.records import Record
 from robobench.taxonomy import GOWIN_EDA
 
-TITLE = "<Report Title>: PnR Report"
+TITLE = "PnR Report"  # "<Report Title>: PnR Report"; 1.8: "<Report Title>: Gowin PnR Report"
+TITLE_LINE = re.compile(r"<Report Title>:\s*(?:Gowin )?PnR Report")
 MESSAGE = re.compile(r"^\s+<(?P<key>[^>]+)>:\s*(?P<value>.*?)\s*$")
 SUMMARY = "3. Resource Usage Summary"
 CLOCK_SUMMARY = "5. Clock Resource Usage Summary"  # 1.9.9 on; 1.9.8's "Global Clock Usage Summary" is not read
 ROW = re.compile(r"^\s+(?P<child>--)?(?P<name>[^|]+?)\s*\|\s*(?P<value>[^|]+?)\s*(?:\|\s*(?P<share>[^|]*?)\s*)?$")
-SHARE = re.compile(r"^(?:\d+%|-)$")  # the Utilization column, 1.9.9 on
-USED_OF = re.compile(r"^(?P<used>\d+(?:\.\d+)?)/(?P<available>\d+)(?:\s+\d+%)?$")
-PARTS = re.compile(r"^(?P<total>\d+)\((?P<parts>[^)]*)\)$")
+SHARE = re.compile(r"^(?:<?\d+%|-)$")  # the Utilization column, 1.9.9 on ("<1%" for a small share)
+# "73/6480  1%"; 1.8 prints a DSP count as macros of blocks: "0/(4*2)   0%"
+USED_OF = re.compile(r"^(?P<used>\d+(?:\.\d+)?)/(?:(?P<available>\d+)|\((?P<blocks>\d+)\*(?P<per>\d+)\))"
+                     r"(?:\s+<?\d+%)?$")
+# the logic row's breakdown, "320(297 LUT, 23 ALU, 0 ROM16)"; 1.8 gives its total too, "46(21 LUTs, 25 ALUs)/4608  1%"
+PARTS = re.compile(r"^(?P<total>\d+)\((?P<parts>[^)]*)\)(?:/(?P<available>\d+)(?:\s+<?\d+%)?)?$")
 PART = re.compile(r"^(?P<used>\d+) (?P<name>\S+)$")
 
 
 def _values(value: str, name: str, path: str, line: int) -> tuple[float, float | None]:
     """(used, available) of a row's value: ``73/6480  1%``, ``16``, or ``0%`` for a block the design leaves."""
     if used_of := USED_OF.match(value):
-        return float(used_of.group("used")), float(used_of.group("available"))
+        available = used_of.group("available") or int(used_of.group("blocks")) * int(used_of.group("per"))
+        return float(used_of.group("used")), float(available)
     if value.isdigit():
         return float(value), None
     if value == "0%":
@@ -45,15 +50,18 @@ def parse_pnr_report(text: str, path: str) -> list[Record]:
     lines = report_lines(text)
     messages = {m.group("key"): m.group("value") for m in map(MESSAGE.match, lines[:30]) if m}
     version = re.match(r"^V(\S+)", messages.get("Tool Version") or messages.get("PnR Version") or "")
-    maker = RecordMaker(path, "gowin", version.group(1) if version else None, messages.get("Part Number"),
+    # 1.8 names no part number, only "GW1N, GW1N-4, LQFP144, 6": the device, which is the die
+    part = messages.get("Part Number") or (messages.get("Series/Device/Package/Speed") or ",").split(",")[1].strip()
+    maker = RecordMaker(path, "gowin", version.group(1) if version else None, part or None,
                         GOWIN_EDA, iso_date(messages["Created Time"], (CTIME,)) if "Created Time" in messages else None)
-    start = next((i for i, line in enumerate(lines) if line.strip() == SUMMARY), None)
+    # the section's title, after the Table of Contents that names it too (1.8's at the left margin as well)
+    start = next((i for i in reversed(range(len(lines))) if lines[i].strip() == SUMMARY), None)
     if start is None:
         raise ParseError(path, len(lines), f"the {SUMMARY!r}", "end of file")
     records = _summary_rows(lines, start, path, maker)
     # From 1.9.9 the PLLs are counted here, no longer in the Resource Usage Summary: a report of 1.9.9 on without
     # it was cut after the resources.
-    clocks = next((i for i, line in enumerate(lines) if line.strip() == CLOCK_SUMMARY), None)
+    clocks = next((i for i in reversed(range(len(lines))) if lines[i].strip() == CLOCK_SUMMARY), None)
     if clocks is None and version and _release(version.group(1)) >= (1, 9, 9):
         raise ParseError(path, len(lines), f"the {CLOCK_SUMMARY!r} after the resources (GOWIN EDA 1.9.9 on counts "
                          "its PLLs there)", "end of file")
@@ -73,6 +81,8 @@ def _summary_rows(lines: list[str], start: int, path: str, maker: RecordMaker) -
     for index in range(start + 1, len(lines)):
         line = lines[index].strip()
         if line.startswith("==="):
+            if not records:  # a title with no table under it: the Table of Contents' line of a cut report
+                raise ParseError(path, index + 1, f"the rows of the {lines[start].strip()!r} table", "none")
             return records
         if line.startswith("---"):
             rules += 1
@@ -84,6 +94,9 @@ def _summary_rows(lines: list[str], start: int, path: str, maker: RecordMaker) -
         if row.group("share") is not None and not SHARE.match(row.group("share")):
             raise ParseError(path, index + 1, f"a utilization 'N%' or '-' for {name!r}", repr(row.group("share")[:40]))
         if parts := PARTS.match(value):  # the logic row's own breakdown: its parts, not the total again
+            if parts.group("available"):  # 1.8: the row is the total, the parts its breakdown
+                parent = name
+                records.append(maker.count(name, float(parts.group("total")), float(parts.group("available"))))
             for part in (p.strip() for p in parts.group("parts").split(",")):
                 found = PART.match(part)
                 if found is None:
@@ -134,9 +147,11 @@ def parse_timing_report(text: str, path: str) -> list[Record]:
     if not fmax:
         raise ParseError(path, len(report_lines(text)), "a 'Max Frequency Summary' table", "none")
     (header_line, header), *rows = fmax
-    if header[:4] != ["NO.", "Clock Name", "Constraint", "Actual Fmax"]:
-        raise ParseError(path, header_line, "'NO. | Clock Name | Constraint | Actual Fmax' columns",
-                         repr(header[:4]))
+    if header[:3] == ["NO.", "Clock Name", "Fmax"]:  # 1.8: no constraint column
+        rows = [(line, [row[0], row[1], "", *row[2:]]) for line, row in rows]
+    elif header[:4] != ["NO.", "Clock Name", "Constraint", "Actual Fmax"]:
+        raise ParseError(path, header_line, "'NO. | Clock Name | Constraint | Actual Fmax' columns (1.8: "
+                         "'NO. | Clock Name | Fmax')", repr(header[:4]))
     # The summary GOWIN EDA prints after the Fmax table (1.9.8 and 1.9.12): without it the report was cut there,
     # and its clocks would lose their verdicts.
     tns = _html_table(text, "Total_Negative_Slack_Report", path)

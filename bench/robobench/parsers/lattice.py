@@ -42,13 +42,20 @@ DSP_SITES = {**dict.fromkeys(("MULT18X18D", "MULT9X9D"), "Number of Used DSP MUL
              **dict.fromkeys(("PRADD18A", "PRADD9A"), "Number of Used DSP PRADD Sites")}
 DSP_ROW = re.compile(r"^\s+(?P<name>[A-Z][A-Z0-9]+)\s+(?P<used>\d+)\s*$")
 SUMMARY_END = re.compile(r"^\s+Number of [Cc]locks:\s+\d+")
-DIAMOND_VERSION = re.compile(r"Diamond \(64-bit\) (\d+(?:\.\d+)+)")
+DIAMOND_VERSION = re.compile(r"Diamond(?: \(64-bit\) |_)(\d+(?:\.\d+)+)")  # Diamond 1.x: "Diamond_1.3_Production"
 RADIANT_VERSION = re.compile(r"Radiant Software \(64-bit\) (\d+(?:\.\d+)+)")
 DIAMOND_TARGET = re.compile(r"^Target Device:\s+(?P<die>LFE5U\w*-\d+F|LCMXO(?:2|3LF|3L|3D)-\d+(?:HC|HE|ZE|C|E)?)"
                             r"(?P<package>[A-Z]+\d+)\s*$")
 # The family's own block RAM: "Number of block RAMs" and the par's "EBR" count DP16KD on ECP5, 9-Kbit EBR on
 # MachXO2/3 and 4-Kbit RAM4K on Radiant's iCE40.
-BLOCK_RAM_UNIT = {"MachXO2": "EBR9K", "MachXO3": "EBR9K", "iCE40": "RAM4K"}
+BLOCK_RAM_UNIT = {"MachXO2": "EBR9K", "MachXO3": "EBR9K", "MachXO": "EBR9K", "CrossLink": "EBR9K", "iCE40": "RAM4K",
+                  "ECP2": "EBR18K", "ECP3": "EBR18K", "XP2": "EBR18K"}
+MULTIPLIER_UNIT = {"XP2": "MULT18X18B", "ECP2": "MULT18X18B", "ECP3": "MULT18X18C"}  # ECP5's is the taxonomy's
+OLD_TARGET = re.compile(r"^Target Device:\s+(?P<part>(?:LFE2|LFE3|LFXP2|LAMXO|LCMXO\d|LIF-MD)\S+)\s*$")
+# Diamond 1 and 2 print the LUT4 breakdown first, at the total's own indent, and then the total.
+TOTAL_LUTS = re.compile(r"^(?P<indent>\s+)(?P<name>Total number of LUT4s):\s+(?P<used>\d+)\s*$")
+LUT_BREAKDOWN = ("Number of logic LUT4s", "Number of distributed RAM", "Number of distributed RAM (LUT4s)",
+                 "Number of ripple logic", "Number of ripple logic (LUT4s)", "Number of shift registers")
 BLOCK_RAM_NAMES = ("Number of block RAMs", "EBR")
 FIELD = re.compile(r"^(?P<key>Device|Package|Performance|Device,speed|Target Performance|Mapped on):\s+"
                    r"(?P<value>\S.*?)\s*$")
@@ -56,7 +63,7 @@ GRADE = re.compile(r"-oc\s+(Commercial|Industrial|Automotive)")
 PAR_LINE = re.compile(r"^(?P<indent>\s+)(?P<name>\S.*?)?\s+(?P<used>\d+)/(?P<available>\d+)\s+<?\d+% "
                       r"(?P<kind>used|bonded)\s*$")
 PREFERENCE = re.compile(r'^Preference: FREQUENCY (?P<kind>NET|PORT) "(?P<name>[^"]+)"\s+'
-                        r"(?P<constraint>\d+(?:\.\d+)?) MHz\s*;")
+                        r"(?P<constraint>\d+(?:\.\d+)?) MHz(?:\s+PAR_ADJ\s+\d+(?:\.\d+)?)?\s*;")
 MAX_FREQUENCY = re.compile(r"^(?P<verdict>Report|Warning):\s+(?P<fmax>\d+(?:\.\d+)?)\s*MHz is the maximum "
                            r"frequency for this preference\.")
 
@@ -98,8 +105,11 @@ def _lattice_part(die: str, package: str | None, speed: str | None, grade: str |
 
 
 def _unit(name: str | None, family: str | None) -> str | None:
-    """The unit of a count where it depends on the family (block RAM), else None (the taxonomy's)."""
-    return BLOCK_RAM_UNIT.get(family or "") if name in BLOCK_RAM_NAMES else None
+    """The unit of a count where it depends on the family (block RAM, the 18x18 multiplier), else None (the
+    taxonomy's)."""
+    if name in BLOCK_RAM_NAMES:
+        return BLOCK_RAM_UNIT.get(family or "")
+    return MULTIPLIER_UNIT.get(family or "") if name == "MULT18" else None
 
 
 def _version(text: str) -> tuple[str, str | None]:
@@ -121,6 +131,9 @@ def _map_device(lines: list[str], text: str, tool: str) -> str | None:
             grade = GRADE.search(" ".join(lines[:20]))
             return _lattice_part(target.group("die"), target.group("package"),
                               fields.get("Target Performance"), grade.group(1)[0] if grade else None)
+        older = OLD_TARGET.match(line.strip())
+        if older:
+            return older.group("part")
     return None
 
 
@@ -156,7 +169,7 @@ def parse_map_report(text: str, path: str) -> list[Record]:
         if yes_no:
             records.append(maker.count(yes_no.group("name"), float(yes_no.group("value") == "Yes"), 1.0))
             continue
-        item = ITEM.match(line) or CHILD_VALUE.match(line)
+        item = ITEM.match(line) or CHILD_VALUE.match(line) or TOTAL_LUTS.match(line)
         if not item:
             continue
         indent, name = len(item.group("indent")), " ".join(item.group("name").split())
@@ -178,11 +191,15 @@ def parse_map_report(text: str, path: str) -> list[Record]:
             records.append(maker.count(name, used, available, parent=parent[1], unit=unit))
     else:
         raise ParseError(path, len(lines), "the end of the Design Summary ('Number of clocks')", "end of file")
+    if any(r.native_name == "Total number of LUT4s" for r in records):
+        records = [dataclasses.replace(r, parent="Total number of LUT4s") if r.native_name in LUT_BREAKDOWN else r
+                   for r in records]
     sites = {r.native_name for r in records}
     records = [dataclasses.replace(r, parent=DSP_SITES[r.native_name])
                if r.native_name in DSP_SITES and DSP_SITES[r.native_name] in sites else r for r in records]
-    if not any(r.native_name == "Number of LUT4s" for r in records):
-        raise ParseError(path, body[start][0], "'Number of LUT4s: N out of M' in the Design Summary", "none")
+    if not any(r.native_name in ("Number of LUT4s", "Total number of LUT4s") for r in records):
+        raise ParseError(path, body[start][0], "'Number of LUT4s: N out of M' (or Diamond 1 and 2's 'Total number "
+                                               "of LUT4s: N') in the Design Summary", "none")
     return records
 
 

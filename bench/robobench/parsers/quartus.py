@@ -239,3 +239,42 @@ def _timing_summary(lines: list[str], path: str) -> dict[str, str]:
     """{key: value} of the report's Timing Analyzer Summary (device, family, version); empty without one."""
     at = next((i for title in TIMING_SUMMARY_TITLES if (i := _titled(lines, title)) is not None), None)
     return {cells[0]: cells[1] for _, cells in (_table(lines, at, path) if at is not None else []) if len(cells) >= 2}
+
+
+SYNTHESIS_STATUS = "Analysis & Synthesis Status :"
+NOT_YET = re.compile(r"^N/A\b")  # "N/A until Partition Merge": counted only after the fitter's merge
+
+
+def parse_synthesis_summary(text: str, path: str) -> list[Record]:
+    """Analysis & Synthesis' ``.map.summary``: its counts before fitting (no device: it names the family only). A
+    count it gives as "N/A" is left out; a summary with no count at all is refused, since nothing in it can be
+    used."""
+    require_complete(text, path)
+    lines = report_lines(text)
+    pairs = _summary_pairs(lines, path)
+    fields = {key: value for _, _, key, value in pairs}
+    if "Family" not in fields:
+        raise ParseError(path, 1, "'Family' in the Analysis & Synthesis summary", "none")
+    if not any(PLL_LINE.search(key) for _, _, key, _ in pairs):
+        raise ParseError(path, len(lines), "the summary's PLL line (every synthesis summary counts its PLLs near its "
+                         "end: the file was cut)", f"the summary ending at {pairs[-1][2]!r}")
+    version_key = next((k for k in fields if k.endswith("Version")), None)
+    version = VERSION.match(fields[version_key]) if version_key else None
+    date = STATUS_DATE.match(fields.get(SYNTHESIS_STATUS.rstrip(" :"), ""))
+    maker = RecordMaker(path, "quartus", version.group("version") if version else None, None, QUARTUS,
+                        iso_date(date.group("date")) if date else None, family=fields["Family"])
+    records: list[Record] = []
+    top: tuple[int, str] | None = None
+    for number_line, indent, key, value in pairs:
+        if key not in QUARTUS or NOT_YET.match(value):
+            continue
+        used = number(value, path, number_line, f"a count for {key!r}")
+        if top is None or indent <= top[0]:
+            top = (indent, key)
+            records.append(maker.count(key, used))
+        else:
+            records.append(maker.count(key, used, parent=top[1]))
+    if not records:
+        raise ParseError(path, 1, "a count in the Analysis & Synthesis summary",
+                         "'N/A' for every count (they are counted after the fitter's partition merge)")
+    return records

@@ -135,9 +135,10 @@ def _site_count(maker: RecordMaker, path: str, name: str, used_text: str, availa
                 parent: str | None) -> Record:
     """A site row's record: its Used, and its Available where the row prints one."""
     available = available_text.strip()
+    unit = ("DSP48E2" if "UltraScale" in (maker.family or "") else "DSP48E1") if name == "DSPs" else None
     return maker.count(name, number(used_text, path, 1, f"a count for {name!r}"),
                        number(available, path, 1, f"an available count for {name!r}") if available else None,
-                       parent=parent)
+                       parent=parent, unit=unit)
 
 
 def _site_rows(path: str, title: str, rows: list[list[str]]) -> list[tuple[str, str, str]]:
