@@ -7,11 +7,13 @@ says what it reads and writes; every command acts on one project (robobench.proj
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 import os
 import sys
 import warnings
 from collections.abc import Callable, Sequence
+from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
@@ -168,22 +170,9 @@ def command_sim(args: argparse.Namespace, project: Project) -> int:
     return sim_cli.run(args)
 
 
-def command_measure_faults(args: argparse.Namespace, project: Project) -> int:
-    from robobench.measure_faults import measure
-
-    return measure(args.kills, args.seed, args.reports or project.own_reports)
-
-
-def command_measure_fps(args: argparse.Namespace, project: Project) -> int:
-    from robobench.sim.measure_fps import measure
-
-    return measure(args.scenes, args.seed, args.reports or project.own_reports)
-
-
-def command_measure_readers(args: argparse.Namespace, project: Project) -> int:
-    from robobench.measure_readers import measure
-
-    return measure(args.corpus or project.root / "tests" / "fixtures" / "reports", args.reports or project.own_reports)
+def command_measure(args: argparse.Namespace, project: Project) -> int:
+    module = importlib.import_module(MEASUREMENTS[args.measure].module)
+    return module.measure(args, (args.reports or project.own_reports).resolve())
 
 
 def command_program(args: argparse.Namespace, project: Project) -> int:
@@ -275,6 +264,53 @@ FILE, DIRECTORY, ANY_PATH = _path("file"), _path("directory"), _path("path")
 POSITIVE_INT = _number(int, 1, "a whole number of at least 1")
 POSITIVE = _number(float, 1e-9, "a number above 0")
 NATURAL = _number(int, 0, "a whole number of at least 0")
+
+
+@dataclass(frozen=True)
+class Measurement:
+    module: str  # imported only when the measurement runs: robobench's start stays light
+    help: str
+    options: tuple[tuple[tuple[str, ...], dict], ...] = ()
+
+
+MEASUREMENTS = {
+    "blocks": Measurement("robobench.measure_blocks", "each app's logic by block: yosys' ECP5 synthesis kept "
+                          "hierarchical, beside the flattened build (blocks.md)", (
+        (("apps",), dict(nargs="*", metavar="APP", help="the apps (default: the three camera apps)")),
+        (("--target",), dict(default="ulx3s_vga", help="the apps' target (default ulx3s_vga)")))),
+    "faults": Measurement("robobench.measure_faults", "stop runs at random moments; do the reruns end with the rows "
+                          "of an uninterrupted run? (faults.md)", (
+        (("--kills",), dict(type=POSITIVE_INT, default=50, help="how many runs to stop (default 50)")),
+        (("--seed",), dict(type=NATURAL, default=1, help="the random moments' seed (default 1)")))),
+    "fps": Measurement("robobench.sim.measure_fps", "camera frames through the closed loop per wall second, each "
+                       "app, one loop and two at once (sim/fps.md); exit 1 when a loop is under 30", (
+        (("--scenes",), dict(type=POSITIVE_INT, default=6, help="still-ball scenes per app (default 6)")),
+        (("--seed",), dict(type=NATURAL, default=0, help="the scenes' seed (default 0)")))),
+    "parallel": Measurement("robobench.measure_parallel", "the whole matrix built cold with -j N and with -j 1, in "
+                            "one sitting (parallel_builds.md)", (
+        (("--jobs",), dict(type=POSITIVE_INT, default=2, help="builds at once in the parallel pass (default 2)")),
+        (("--core",), dict(action="append", default=[], help="only this core (repeatable): checks the "
+                                                             "measurement, writes nothing")),
+        (("--target",), dict(action="append", default=[], help="only this target (repeatable)")))),
+    "readers": Measurement("robobench.measure_readers", "the readers on the corpus of real reports: the share of "
+                           "its hand-read figures read right (readers.md)", (
+        (("--corpus",), dict(type=DIRECTORY, metavar="DIR", help="the corpus: reports, HEADLINES.tsv and SOURCES.tsv "
+                                                                 "(default: the project's tests/fixtures/reports)")),)),
+    "seeds": Measurement("robobench.measure_seeds", "how much of a build's place-and-route figures is its placement "
+                         "seed (placement_seeds.md, .csv)", (
+        (("builds",), dict(nargs="*", metavar="DESIGN:TARGET", help="builds `robobench run` made (default: the camera "
+                                                                    "apps on ulx3s_vga)")),
+        (("--seeds",), dict(type=NATURAL, nargs="+", default=[1, 2, 3, 4], help="the seeds (default 1 2 3 4)")),
+        (("-j", "--jobs"), dict(type=POSITIVE_INT, default=2, help="place and route runs at once (default 2)")))),
+    "store": Measurement("robobench.measure_store", "no-op reruns of the whole matrix and what they add to the store "
+                         "(store_growth.md)", (
+        (("--runs",), dict(type=POSITIVE_INT, default=100, help="timed reruns (default 100)")),)),
+    "yosys": Measurement("robobench.measure_yosys", "the two PyPI yosys builds on one synthesis, native and "
+                         "WebAssembly (yosys_backends.md, .csv)", (
+        (("--runs",), dict(type=POSITIVE_INT, default=5, help="runs of each backend (default 5)")),
+        (("--leds",), dict(type=POSITIVE_INT, default=128, help="PWM channels of the LED demo synthesized "
+                                                                 "(default 128)")))),
+}
 
 
 def parser() -> argparse.ArgumentParser:
@@ -438,30 +474,19 @@ def parser() -> argparse.ArgumentParser:
                      help="scenes in parallel (default: the machine's cores)")
     sim.set_defaults(func=command_sim)
 
-    measuring = commands.add_parser("measure", help="measure the pipeline itself, writing the figures to reports/")
+    measuring = commands.add_parser("measure", help="measure the pipeline itself, writing the figures to reports/",
+                                    description="Measure the pipeline, the readers and the closed loop, each "
+                                                "measurement printing its figures and writing them with the machine "
+                                                "and the tool versions into the reports directory (the project's "
+                                                "reports/, committed, unless --reports DIR).")
     measures = measuring.add_subparsers(dest="measure", required=True, metavar="MEASUREMENT")
-    faults = measures.add_parser("faults", help="stop runs at random moments; do the reruns end with the rows of an "
-                                                "uninterrupted run? (reports/faults.md)")
-    faults.add_argument("--kills", type=POSITIVE_INT, default=50, help="how many runs to stop (default 50)")
-    faults.add_argument("--seed", type=NATURAL, default=1, help="the random moments' seed (default 1)")
-    faults.add_argument("--reports", type=DIRECTORY, metavar="DIR",
-                        help="where faults.md goes (default: the project's reports/, committed)")
-    faults.set_defaults(func=command_measure_faults)
-    fps = measures.add_parser("fps", help="camera frames through the closed loop per wall second, each app, one loop "
-                                          "and two at once (reports/sim/fps.md); exit 1 when a loop is under 30")
-    fps.add_argument("--scenes", type=POSITIVE_INT, default=6, help="still-ball scenes per app (default 6)")
-    fps.add_argument("--seed", type=NATURAL, default=0, help="the scenes' seed (default 0)")
-    fps.add_argument("--reports", type=DIRECTORY, metavar="DIR",
-                     help="where sim/fps.md goes (default: the project's reports/, committed)")
-    fps.set_defaults(func=command_measure_fps)
-    readers = measures.add_parser("readers", help="the readers on the corpus of real reports: the share of its "
-                                                  "hand-read figures read right (reports/readers.md)")
-    readers.add_argument("--corpus", type=DIRECTORY, metavar="DIR",
-                         help="the corpus: reports, HEADLINES.tsv and SOURCES.tsv (default: the project's "
-                              "tests/fixtures/reports)")
-    readers.add_argument("--reports", type=DIRECTORY, metavar="DIR",
-                         help="where readers.md goes (default: the project's reports/, committed)")
-    readers.set_defaults(func=command_measure_readers)
+    for name, measurement in MEASUREMENTS.items():
+        one = measures.add_parser(name, help=measurement.help)
+        for flags, options in measurement.options:
+            one.add_argument(*flags, **options)
+        one.add_argument("--reports", type=DIRECTORY, metavar="DIR",
+                         help="the reports directory the figures go to (default: the project's reports/)")
+        one.set_defaults(func=command_measure)
 
     board = commands.add_parser("program", help="build an app for a board and program the board (openFPGALoader)",
                                 description="Build APP's board target (fusesoc run --build, into fusesoc's own work "

@@ -14,6 +14,7 @@ did not finish. Prints the counts and writes reports/faults.md with the machine 
 
 from __future__ import annotations
 
+import argparse
 import os
 import random
 import shutil
@@ -72,12 +73,12 @@ def current_keys() -> set[str]:
     return done
 
 
-def measure(kills: int = 50, seed: int = 1, reports: Path | None = None) -> int:
-    """Stop ``kills`` runs at random moments (``seed``), rerun after each, say how many reruns ended right, and
-    write it to faults.md in ``reports`` (the project's reports/ by default)."""
+def measure(args: argparse.Namespace, reports: Path) -> int:
+    """Stop ``args.kills`` runs at random moments (``args.seed``), rerun after each, say how many reruns ended
+    right, and write it to faults.md in ``reports``."""
     scratch = Path(tempfile.mkdtemp(prefix="robobench_faults_"))
     try:
-        return _measure(kills, seed, reports or current().own_reports, scratch)
+        return _measure(args.kills, args.seed, reports, scratch)
     finally:
         shutil.rmtree(scratch, ignore_errors=True)
 

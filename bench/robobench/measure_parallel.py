@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 """Measure what parallel builds buy: the whole matrix built cold with ``-j 2`` and with ``-j 1``, in one sitting.
 
-    python -m robobench.measure_parallel [--jobs 2] [--core NAME ...] [--target NAME ...]
+    robobench measure parallel [--jobs 2] [--core NAME ...] [--target NAME ...]
 
 Each pass is `robobench run --rebuild -j N` (every build made again, none taken from the cache), its own process
 as a user would start it, writing to a copy of reports/ in a temporary directory so the committed files are left
@@ -27,7 +27,7 @@ from robobench.fileio import write_atomically
 from robobench.machine import describe
 from robobench.measure_store import scratch_reports
 from robobench.names import STORE_NAME
-from robobench.project import current
+from robobench.project import current, shown
 from robobench.toolchain.environment import DEFAULT_YOSYS_BACKEND, toolchain_identity
 
 OUT = Path("parallel_builds.md")  # in the project's reports directory
@@ -55,12 +55,7 @@ def build_pass(jobs: int, narrowing: list[str], scratch: Path) -> tuple[float, f
     return wall, cpu, sum(1 for line in lines if line["status"] != "skipped")  # vendor builds without the tool
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--jobs", type=int, default=2, help="builds at once in the parallel pass (default 2)")
-    parser.add_argument("--core", action="append", default=[], help="only this core; repeatable")
-    parser.add_argument("--target", action="append", default=[], help="only this target; repeatable")
-    args = parser.parse_args()
+def measure(args: argparse.Namespace, reports: Path) -> int:
     narrowing = [*(f"--core={core}" for core in args.core), *(f"--target={target}" for target in args.target)]
     passes: dict[int, tuple[float, float, int]] = {}
     with tempfile.TemporaryDirectory() as scratch:
@@ -71,11 +66,11 @@ def main() -> None:
     ratio = passes[1][0] / passes[args.jobs][0]
     print(f"-j {args.jobs} is {ratio:.2f}x as fast as -j 1")
     if narrowing:
-        return  # a part of the matrix is a check of the script, not the figure the project commits
+        return 0  # a part of the matrix is a check of the script, not the figure the project commits
     lines = [
         f"# Parallel builds: the whole matrix cold, -j {args.jobs} against -j 1",
         "",
-        f"Measured by `python -m robobench.measure_parallel` on {describe()}, {time.strftime('%Y-%m-%d')}, with "
+        f"Measured by `robobench measure parallel` on {describe()}, {time.strftime('%Y-%m-%d')}, with "
         f"{toolchain_identity(DEFAULT_YOSYS_BACKEND)}. Each pass is `robobench run --rebuild -j N` of the whole "
         f"matrix, its own process, the -j {args.jobs} pass first; CPU time is the pass's processes' user + "
         "system time.",
@@ -89,8 +84,7 @@ def main() -> None:
         "higher is better; the goal is at least 1.7).",
         "",
     ]
-    write_atomically(current().own_reports / OUT, "\n".join(lines))
+    write_atomically(reports / OUT, "\n".join(lines))
+    print(f"wrote {shown(reports / OUT)}")
+    return 0
 
-
-if __name__ == "__main__":
-    main()

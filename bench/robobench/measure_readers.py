@@ -15,6 +15,7 @@ and in all, and writes readers.md of the reports directory.
 
 from __future__ import annotations
 
+import argparse
 import csv
 import math
 import time
@@ -26,7 +27,7 @@ from pathlib import Path
 from robobench.errors import ParseError, RobobenchError
 from robobench.fileio import write_atomically
 from robobench.parsers.detect import noting, parse_file
-from robobench.project import shown
+from robobench.project import current, shown
 from robobench.records import Record
 
 HEADLINES = "HEADLINES.tsv"
@@ -107,7 +108,8 @@ def wrong_figures(corpus: Path) -> tuple[list[Figure], list[Figure]]:
     return figures, [f for f in figures if not score(f, parsed[f.file])]
 
 
-def measure(corpus: Path, reports: Path) -> int:
+def measure(args: argparse.Namespace, reports: Path) -> int:
+    corpus = args.corpus or current().root / "tests" / "fixtures" / "reports"
     figures, wrong = wrong_figures(corpus)
     missed = {(f.file, f.line) for f in wrong}
     by_tool: dict[str, list[bool]] = defaultdict(list)

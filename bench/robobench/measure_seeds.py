@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 """Measure how much of a build's place-and-route figures is its placement seed.
 
-    python -m robobench.measure_seeds [--seeds 1 2 3 4] [--jobs 2] [DESIGN:TARGET ...]
+    robobench measure seeds [--seeds 1 2 3 4] [--jobs 2] [DESIGN:TARGET ...]
 
 Default: the three camera apps on the ULX3S VGA target, the builds the logic and Fmax goals read. Each build must
 have been made (`robobench run`). Its place and route runs again on its own netlist with its own command line (the
@@ -112,20 +112,15 @@ def fmax_goals(records: list[Record]) -> dict[str, float]:
             if r.resource == "fmax_mhz" and r.constraint_mhz}
 
 
-def main() -> None:
-    options = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    options.add_argument("builds", nargs="*", default=list(DEFAULT_BUILDS), help="DESIGN:TARGET (a core's VLNV "
-                         "without version, then the target)")
-    options.add_argument("--seeds", type=int, nargs="+", default=[1, 2, 3, 4])
-    options.add_argument("--jobs", "-j", type=int, default=2)
-    args = options.parse_args()
+def measure(args: argparse.Namespace, reports: Path) -> int:
+    args.builds = args.builds or list(DEFAULT_BUILDS)
     warnings.simplefilter("ignore", ReportNote)  # the parsers' notes on capacities: the same for every seed
 
     specs = []
     for build in args.builds:
         design, _, target = build.rpartition(":")
         if not design:
-            raise SystemExit(f"robobench.measure_seeds: {build!r}: expected DESIGN:TARGET")
+            raise RobobenchError(f"{build!r}: expected DESIGN:TARGET (a core's name, then its target)")
         specs.append(load_spec(design, target))
     default = {spec: read_build_directory(spec.directory, spec.part, spec.family) for spec in specs}
     with ThreadPoolExecutor(args.jobs) as pool:
@@ -139,7 +134,7 @@ def main() -> None:
     lines = ["# Placement seeds: how much of a build's figures is its seed", "",
              f"Each build's own netlist placed and routed again with `--seed N` (its own command line otherwise), "
              f"by {', '.join(f'{tool} {nextpnr_version(tool)}' for tool in tools)} on {describe()}. "
-             "Measured by `python -m robobench.measure_seeds`. The default seed is the build's as `robobench run` "
+             "Measured by `robobench measure seeds`. The default seed is the build's as `robobench run` "
              "made it; min and median are over the seeds and it. Fmax in MHz (higher is better), its goal "
              f"{FMAX_MARGIN} x the clock's constraint; packed SLICEs as Diamond counts them (lower is better).", "",
              "| " + " | ".join(header) + " |", "|" + "---|" * len(header)]
@@ -152,10 +147,8 @@ def main() -> None:
                      *(f"{v:g}" for v in values), f"{min(values):g}", f"{statistics.median(values):g}"]
             rows.append(",".join(cells))
             lines.append("| " + " | ".join(cells) + " |")
-    write_atomically(current().own_reports / OUT.with_suffix(".csv"), "\n".join(rows) + "\n")
-    write_atomically(current().own_reports / OUT.with_suffix(".md"), "\n".join(lines) + "\n")
+    write_atomically(reports / OUT.with_suffix(".csv"), "\n".join(rows) + "\n")
+    write_atomically(reports / OUT.with_suffix(".md"), "\n".join(lines) + "\n")
     print("\n".join(lines))
+    return 0
 
-
-if __name__ == "__main__":
-    main()

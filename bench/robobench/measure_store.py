@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: MIT
 """Measure a no-op rerun and what it adds to the store: `robobench run` again and again on an unchanged tree.
 
-    python -m robobench.measure_store [--runs 100]
+    robobench measure store [--runs 100]
 
 Works on a copy of reports/ (results, baseline, store) in a temporary directory, so the committed files are left
 as they are. One run first brings every build up to date (not timed); then ``--runs`` timed runs of the whole
@@ -24,7 +24,7 @@ from pathlib import Path
 from robobench.fileio import write_atomically
 from robobench.machine import describe
 from robobench.names import STORE_NAME
-from robobench.project import current
+from robobench.project import current, shown
 from robobench.schema import RESULTS, read_table
 from robobench.store import reuses_path
 from robobench.toolchain.environment import DEFAULT_YOSYS_BACKEND, toolchain_identity
@@ -57,19 +57,16 @@ def run(reports: Path) -> float:
     return time.perf_counter() - start
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("--runs", type=int, default=100)
-    args = parser.parse_args()
+def measure(args: argparse.Namespace, reports: Path) -> int:
     with tempfile.TemporaryDirectory() as scratch:
-        reports = Path(scratch) / "reports"
-        scratch_reports(reports)
-        store = reports / STORE_NAME
-        print(f"bringing every build up to date: {run(reports):.1f} s", flush=True)
+        copy = Path(scratch) / "reports"
+        scratch_reports(copy)
+        store = copy / STORE_NAME
+        print(f"bringing every build up to date: {run(copy):.1f} s", flush=True)
         before = sizes(store)
         times = []
         for number in range(1, args.runs + 1):
-            times.append(run(reports))
+            times.append(run(copy))
             print(f"no-op run {number}: {times[-1]:.2f} s", flush=True)
         after = sizes(store)
     grown, reuse_bytes = after[0] - before[0], after[1] - before[1]
@@ -80,7 +77,7 @@ def main() -> None:
     lines = [
         "# The store after no-op reruns, and the rerun's time",
         "",
-        f"Measured by `python -m robobench.measure_store --runs {args.runs}` on {describe()}, "
+        f"Measured by `robobench measure store --runs {args.runs}` on {describe()}, "
         f"{time.strftime('%Y-%m-%d')}, with {toolchain_identity(DEFAULT_YOSYS_BACKEND)}. Each run is "
         "`robobench run` of the whole matrix, its own process, after one run that brought every build up to "
         "date; the committed reports/ is copied first and left alone.",
@@ -98,8 +95,7 @@ def main() -> None:
         "it repeats (`robobench.store`). Before that, each no-op run appended every row of the results again.",
         "",
     ]
-    write_atomically(current().own_reports / OUT, "\n".join(lines))
+    write_atomically(reports / OUT, "\n".join(lines))
+    print(f"wrote {shown(reports / OUT)}")
+    return 0
 
-
-if __name__ == "__main__":
-    main()

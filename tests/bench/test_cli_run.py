@@ -150,3 +150,21 @@ def test_builds_start_longest_first_and_the_untimed_before_them() -> None:
     timed = [seconds[(spec.design, spec.target)] for spec in specs]
     assert timed[1] > timed[2] > timed[0], "the committed run's times, as the test reads them"
     assert longest_first([*specs, untimed], results) == [3, 1, 2, 0]
+
+
+def test_every_measurement_names_a_module_that_measures() -> None:
+    """`robobench measure NAME` imports its module only when it runs: each module named exists and measures, and
+    every measure_*.py of the package is one of them (no second CLI of scripts)."""
+    import importlib
+    import inspect
+
+    from robobench import cli
+
+    modules = {m.module for m in cli.MEASUREMENTS.values()}
+    for module in modules:
+        measure = importlib.import_module(module).measure
+        assert list(inspect.signature(measure).parameters) == ["args", "reports"], module
+    package = Path(cli.__file__).parent
+    scripts = {f"robobench.{'.'.join(p.relative_to(package).with_suffix('').parts)}"
+               for p in package.rglob("measure_*.py")}
+    assert scripts == modules

@@ -11,6 +11,7 @@ tool versions.
 
 from __future__ import annotations
 
+import argparse
 import time
 from pathlib import Path
 
@@ -34,7 +35,8 @@ def timed(app: str, scenes: int, seed: int, jobs: int) -> tuple[int, float]:
     return sum(r.frames for r in results), time.perf_counter() - start
 
 
-def measure(scenes: int, seed: int, reports: Path) -> int:
+def measure(args: argparse.Namespace, reports: Path) -> int:
+    scenes, seed = args.scenes, args.seed
     rows = []
     for app in APPS:
         config = app_config(app)
