@@ -128,9 +128,9 @@ def measure(args: argparse.Namespace, reports: Path) -> int:
         "| tool | reports | figures | read right | share |",
         "|---|---|---|---|---|",
         *(f"| {tool} | {len({f.file for f in figures if f.file.startswith(tool + '/')})} | {len(marks)} | "
-          f"{sum(marks)} | {100 * sum(marks) / len(marks):.0f} % |" for tool, marks in sorted(by_tool.items())),
+          f"{sum(marks)} | {100 * sum(marks) / len(marks):.1f} % |" for tool, marks in sorted(by_tool.items())),
         f"| all | {len(files)} | {len(figures)} | {len(figures) - len(wrong)} | "
-        f"{100 * (len(figures) - len(wrong)) / len(figures):.0f} % |",
+        f"{100 * (len(figures) - len(wrong)) / len(figures):.1f} % |",
         "",
         f"Reports read whole (every figure right): {whole} of {len(files)}.",
         "",
@@ -144,6 +144,6 @@ def measure(args: argparse.Namespace, reports: Path) -> int:
     ]
     write_atomically(reports / OUT, "\n".join(lines))
     print(f"{len(figures) - len(wrong)} of {len(figures)} figures read right "
-          f"({100 * (len(figures) - len(wrong)) / len(figures):.0f} %), {whole} of {len(files)} reports whole")
+          f"({100 * (len(figures) - len(wrong)) / len(figures):.1f} %), {whole} of {len(files)} reports whole")
     print(f"wrote {shown(reports / OUT)}")
     return 0

@@ -455,6 +455,7 @@ QUARTUS: dict[str, ClassUnit] = {
     "Dedicated logic registers": ("ff", "FF"),
     "Logic utilization (in ALMs)": ("logic", "ALM"),
     "Total registers": ("ff", "FF"),
+    "Total dedicated logic registers": ("ff", "FF"),  # Quartus Prime Pro
     "Total pins": ("io", "pin"),
     "Total memory bits": ("bram", "bit"),
     "Total block memory bits": ("bram", "bit"),

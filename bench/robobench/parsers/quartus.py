@@ -25,8 +25,9 @@ KEY_VALUE = re.compile(r"^(?P<indent>\s*)(?P<key>[A-Za-z][^:;]*?)\s+:\s+(?P<valu
 TABLE_ROW = re.compile(r"^;(?P<indent>\s*)(?P<key>[^;]*?)\s*;\s*(?P<value>[^;]*?)\s*;\s*$")
 USED_OF = re.compile(r"^(?P<used>[\d,]+)\s*/\s*(?P<available>[\d,]+)\s*\(\s*<?\s*\d+\s*%\s*\)$")
 # "18.1.1 Build 646", "22.1std.2 Build 922", "21.4.0 Build 67" (Pro): the version in full, edition letters too
-VERSION = re.compile(r"^(?P<version>\d+\.\d+(?:\.\d+)?(?:std|pro)?(?:\.\d+)?)\s+Build\b")
-VERSION_IN_TITLE = re.compile(r"Version (?P<version>\d+\.\d+(?:\.\d+)?(?:std|pro)?(?:\.\d+)?) Build\b")
+# "18.1.0 Build 625", "23.1std.1 Build 993"; Intel's own Pro builds print "24.1.0 Internal Build 111"
+VERSION = re.compile(r"^(?P<version>\d+\.\d+(?:\.\d+)?(?:std|pro)?(?:\.\d+)?)\s+(?:Internal\s+)?Build\b")
+VERSION_IN_TITLE = re.compile(r"Version (?P<version>\d+\.\d+(?:\.\d+)?(?:std|pro)?(?:\.\d+)?) (?:Internal )?Build\b")
 SUMMARY_TITLES = ("; Fitter Summary", "; Flow Summary")
 FMAX_TITLE = re.compile(r"^; (?P<corner>(?P<model>Slow|Fast)\b.*?(?:(?P<temperature>-?\d+)C)?) Model Fmax Summary\s*;")
 TOC_ENTRY = re.compile(r"^\s*\d+\. (?P<title>.+?)\s*$")
@@ -108,7 +109,7 @@ def parse_fit_summary(text: str, path: str) -> list[Record]:
             available: float | None = number(used_of.group("available"), path, number_line, "a count")
         else:
             used, available = number(value, path, number_line, f"a count for {key!r}"), None
-        unit = RAM_BLOCK_OF_FAMILY.get(fields["Family"]) if key == "Total RAM Blocks" else None
+        unit = _ram_block_unit(fields["Family"]) if key == "Total RAM Blocks" else None
         if top is None or indent <= top[0]:
             top = (indent, key)
             records.append(maker.count(key, used, available, unit=unit))
@@ -124,6 +125,13 @@ def parse_fit_summary(text: str, path: str) -> list[Record]:
 # Stratix V and on the families after it (Intel's device handbooks); elsewhere it stays a "RAM block".
 RAM_BLOCK_OF_FAMILY = {"Cyclone V": "M10K", "Arria V": "M10K", "Arria V GZ": "M20K", "Stratix V": "M20K",
                        "Arria 10": "M20K", "Cyclone 10 GX": "M20K", "Stratix 10": "M20K", "Agilex": "M20K"}
+
+
+def _ram_block_unit(family: str) -> str | None:
+    """The family's own block ("Agilex 7" and the other Agilex families: M20K), or None for a "RAM block"."""
+    return RAM_BLOCK_OF_FAMILY.get(family) or ("M20K" if family.startswith("Agilex") else None)
+
+
 RAM_BLOCK_ROWS = ("M4Ks", "M9Ks", "M10K blocks", "M20K blocks", "M144Ks")
 
 
