@@ -34,6 +34,9 @@ class Record:
     capacity_source: str | None = None  # "rated" (robobench.taxonomy) or "tool" (the report's own)
     parent: str | None = None  # the native name this line is indented under (never sum a child with it)
     date: str | None = None  # when the tool wrote the report, as it printed it
+    # an Fmax the report does not state but that is worked out from what it prints (ISE's clock-to-setup delay of a
+    # design with no PERIOD constraint): True; None for every figure the report states
+    derived: bool | None = None
 
     def as_dict(self) -> dict[str, object]:
         return asdict(self)

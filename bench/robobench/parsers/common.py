@@ -120,11 +120,11 @@ class RecordMaker:
                       date=self.date)
 
     def fmax(self, native_name: str, clock: str, fmax_mhz: float, constraint_mhz: float | None,
-             met: bool | None) -> Record:
+             met: bool | None, derived: bool = False) -> Record:
         return Record(file=self.path, tool=self.tool, tool_version=self.tool_version, device=self.device,
                       family=self.family, resource="fmax_mhz", native_name=native_name, unit="MHz",
                       clock=clock, fmax_mhz=round(fmax_mhz, 3), constraint_mhz=constraint_mhz, met=met,
-                      date=self.date)
+                      date=self.date, derived=True if derived else None)
 
 
 def _note_disagreement(path: str, native_name: str, printed: float | None, rated: int | None, part: str | None,

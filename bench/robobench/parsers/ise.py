@@ -229,5 +229,5 @@ def parse_trace_report(text: str, path: str) -> list[Record]:
     if constraints:
         return [maker.fmax(name, group, fmax, round(target, 3), met)
                 for name, group, target, fmax, met in constraints if fmax is not None]
-    return [maker.fmax(f"Clock to Setup on destination clock {clock}", clock, 1000.0 / delay, None, None)
-            for clock, delay in _setup_tables(lines) if delay > 0]
+    return [maker.fmax(f"Clock to Setup on destination clock {clock}", clock, 1000.0 / delay, None, None,
+                       derived=True) for clock, delay in _setup_tables(lines) if delay > 0]
