@@ -119,6 +119,10 @@ jobs:
         run: |
           python3 -m venv .venv && .venv/bin/pip install -e '.[test]'
           .venv/bin/pytest
+      - name: The pipeline's cost over the tools it runs
+        run: |
+          .venv/bin/robobench measure overhead --reports build/measured
+          cat build/measured/overhead.md >> "$GITHUB_STEP_SUMMARY"
 
   collate:
     name: Collate, goals and the regression gate

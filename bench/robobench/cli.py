@@ -286,6 +286,10 @@ MEASUREMENTS = {
                        "app, one loop and two at once (sim/fps.md); exit 1 when a loop is under 30", (
         (("--scenes",), dict(type=POSITIVE_INT, default=6, help="still-ball scenes per app (default 6)")),
         (("--seed",), dict(type=NATURAL, default=0, help="the scenes' seed (default 0)")))),
+    "overhead": Measurement("robobench.measure_overhead", "what the pipeline costs over the tools it runs: one build "
+                            "by robobench and by plain fusesoc, in turn; no-op reruns (overhead.md)", (
+        (("--pairs",), dict(type=POSITIVE_INT, default=5, help="builds each way, in turn (default 5)")),
+        (("--noops",), dict(type=POSITIVE_INT, default=5, help="no-op reruns timed of each kind (default 5)")))),
     "parallel": Measurement("robobench.measure_parallel", "the whole matrix built cold with -j N and with -j 1, in "
                             "one sitting (parallel_builds.md)", (
         (("--jobs",), dict(type=POSITIVE_INT, default=2, help="builds at once in the parallel pass (default 2)")),
