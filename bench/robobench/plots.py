@@ -6,6 +6,7 @@ the runs recorded in the store that changed it."""
 
 from __future__ import annotations
 
+import hashlib
 import io
 from collections.abc import Callable
 from pathlib import Path
@@ -31,6 +32,8 @@ matplotlib.use("Agg")  # no display: before pyplot is first imported
 matplotlib.rcParams["svg.hashsalt"] = "fpga-robotics"
 
 FORMATS = ("png", "svg")
+# The figures are redrawn when the code that draws them changes, not only their data.
+_SOURCE = hashlib.sha256(Path(__file__).read_bytes()).hexdigest()
 TREND_METRICS = (("TRELLIS_COMB", "ECP5 TRELLIS_COMB (LUT4 sites), nextpnr"), ("DP16KD", "ECP5 DP16KD blocks, nextpnr"),
                  ("ICESTORM_LC", "iCE40 ICESTORM_LC (logic cells), nextpnr"))
 
@@ -160,26 +163,56 @@ def families(results: pd.DataFrame, directory: Path) -> list[Path]:
     return save_figure(figure, directory, "families")
 
 
+MET, MISSED = "#4c9a2a", "#c0392b"  # a clock at or above its goal, one below it
+
+
 def fmax(results: pd.DataFrame, directory: Path) -> list[Path]:
+    """A small multiple per device family: each app and target's clocks as bars, green at or above the goal (a
+    black tick, FMAX_MARGIN x the clock's constraint), red below it."""
     clocks = results[(results["resource"] == "fmax_mhz") & results["design"].isin([*APPS, "self_balancing"])]
     # in a fixed order: the table's rows come in the order the builds finished, which a fresh run changes
-    clocks = clocks.sort_values(["design", "target", "clock"], key=lambda column: column.astype(str))
-    figure, axis = subplots(figsize=(max(8, 0.7 * len(clocks)), 4.4))
+    clocks = clocks.sort_values(["family", "design", "target", "clock"], key=lambda column: column.astype(str))
+    families = list(dict.fromkeys(clocks["family"].fillna("unknown family").astype(str)))
+    counts = [int((clocks["family"].fillna("unknown family").astype(str) == f).sum()) for f in families] or [1]
+    # a row per family, each as wide as its bars need: the widths differ, the bars do not
+    figure, axes = subplots(len(counts), 1, figsize=(max(8.0, 0.36 * max(counts)), 2.9 * len(counts)),
+                            squeeze=False)
+    flat = [row[0] for row in axes]
     if clocks.empty:
-        axis.text(0.5, 0.5, "no app built", ha="center", va="center")
-    else:
-        labels = [f"{r.design}\n{r.target}\n{str(r.clock)[-22:]}" for r in clocks.itertuples()]
-        bars = axis.bar(range(len(clocks)), clocks["fmax_mhz"].astype(float), label="Fmax (nextpnr, after routing)")
-        axis.bar_label(bars, fmt="%.1f", fontsize=6, padding=1)
-        axis.scatter(range(len(clocks)), FMAX_MARGIN * clocks["constraint_mhz"].astype(float), color="red", marker="_",
-                     s=400, label=f"goal: {FMAX_MARGIN} x the clock it must run at (its constraint)", zorder=3)
-        axis.set_xticks(range(len(clocks)), labels, fontsize=6, rotation=60, ha="right")
-        axis.set_ylim(0, 1.15 * float(clocks["fmax_mhz"].max()))
-        axis.legend(fontsize="small", loc="lower center", bbox_to_anchor=(0.5, 1.0), ncol=2, frameon=False)
-    axis.set_ylabel("MHz")
-    axis.set_title("Fmax per app, target and clock", pad=28)
-    figure.tight_layout()
+        flat[0].text(0.5, 0.5, "no app built", ha="center", va="center")
+    for axis, family in zip(flat, families, strict=False):
+        group = clocks[clocks["family"].fillna("unknown family").astype(str) == family]
+        values = group["fmax_mhz"].astype(float).to_numpy()
+        goals = FMAX_MARGIN * group["constraint_mhz"].astype(float).to_numpy()
+        colors = [MISSED if value < goal else MET for value, goal in zip(values, goals, strict=True)]  # NaN: met
+        positions = range(len(group))
+        bars = axis.bar(positions, values, color=colors)
+        axis.bar_label(bars, fmt="%.0f", fontsize=7, padding=1)
+        axis.scatter(positions, goals, color="black", marker="_", s=300, zorder=3)
+        labels = [f"{r.design}\n{r.target}\n{_short_clock(str(r.clock))}" for r in group.itertuples()]
+        axis.set_xticks(list(positions), labels, fontsize=6, rotation=90)
+        axis.set_xlim(-0.6, max(counts) - 0.4)  # every family's bars at one width
+        axis.set_ylim(0, 1.2 * max(float(values.max()), float(pd.Series(goals).max(skipna=True) or 0)))
+        axis.set_title(family, fontsize=9)
+        axis.set_ylabel("MHz", fontsize=8)
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+
+    figure.legend(handles=[Patch(color=MET, label="Fmax (nextpnr, after routing) at or above the goal"),
+                           Patch(color=MISSED, label="below the goal"),
+                           Line2D([], [], color="black", marker="_", linestyle="none", markersize=14,
+                                  label=f"goal: {FMAX_MARGIN} x the clock's constraint")],
+                  loc="lower center", ncol=3, fontsize="small", frameon=False, bbox_to_anchor=(0.5, -0.01))
+    figure.suptitle("Fmax per app, target and clock, by device family (higher is better)", fontsize=10)
+    figure.tight_layout(rect=(0, 0.05, 1, 0.96))
     return save_figure(figure, directory, "fmax")
+
+
+def _short_clock(clock: str) -> str:
+    """A clock's name as a tick label: the last dotted part nextpnr gives it (clocks.pll.CLKOP: CLKOP), at most
+    16 characters."""
+    name = clock.rsplit(".", 1)[-1] if "." in clock else clock
+    return name if len(name) <= 16 else name[:15] + "~"
 
 
 def trend_points(store: pd.DataFrame) -> pd.DataFrame:
@@ -208,8 +241,8 @@ def trends(points: pd.DataFrame, directory: Path) -> list[Path]:
         axis.set_title(title, fontsize=9)
         axis.set_ylabel(native)
         axis.tick_params(axis="x", labelrotation=30, labelsize=6)
-        if rows.groupby(["design", "target"]).ngroups <= 8 and not rows.empty:
-            axis.legend(fontsize="x-small")
+        if not rows.empty:  # under the axis: a line per build, each named
+            axis.legend(fontsize=6, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.3), frameon=False)
     figure.suptitle("Trends over the recorded runs that changed them (a red ring: a run from a dirty tree)")
     figure.tight_layout()
     return save_figure(figure, directory, "trends")
@@ -219,7 +252,7 @@ def _unless_drawn(directory: Path, name: str, data: str, options: str,
                   draw: Callable[[], list[Path]]) -> list[Path]:
     """``draw()``, unless the figure's files are those drawn last time from the same data (as CSV text) and
     options (digest.unless_written): a no-op run skips drawing, most of its time."""
-    return unless_written([matplotlib.__version__, data, options, str(directory.resolve()), name], draw)
+    return unless_written([matplotlib.__version__, _SOURCE, data, options, str(directory.resolve()), name], draw)
 
 
 def write_plots(results: pd.DataFrame, store: pd.DataFrame, directory: Path,
