@@ -14,7 +14,8 @@ from robobench.cli import main
 
 DESIGN = "pwm"
 RUN_SUMMARY = ("The last run: ", "Tools: ", "Rows from ")  # results.md's lines about the run itself
-PAGE_DETAIL = "<h2>Quality goals</h2>"  # the report page after its provenance, run summary and gate
+LAST_RUN = "<h2>The last run</h2>"
+PAGE_DETAIL = "<h2>Quality goals</h2>"  # the report page after its provenance and gate
 
 
 def without(lines: list[str], prefix: str) -> list[str]:
@@ -39,8 +40,9 @@ def test_a_filtered_run_of_a_leaf_core_changes_only_its_own_rows(tmp_path: Path,
         return [line for line in lines if not line.startswith((*RUN_SUMMARY, f"| {DESIGN} |"))]
     assert kept(new) == kept(old), "results.md: the run summary and pwm's rows alone change"
     old_page, new_page = before["report.html"].decode(), after["report.html"].decode()
-    assert new_page[new_page.index(PAGE_DETAIL):] == old_page[old_page.index(PAGE_DETAIL):], \
-        "the page's goals, tables and plots are as they were"
+    def detail(page: str) -> str:  # from the goals to the last run's summary, which alone tells this run
+        return page[page.index(PAGE_DETAIL):page.index(LAST_RUN)]
+    assert detail(new_page) == detail(old_page), "the page's goals, tables and plots are as they were"
     for name in ("store.csv", "store_reuses.csv"):
         assert after[name].startswith(before[name]), f"{name}: appended to, never rewritten"
     for name in sorted(set(before) - checked):
