@@ -370,7 +370,7 @@ def parser() -> argparse.ArgumentParser:
                      help="only this core (VLNV without version, or its last part: color_detect); repeatable")
     run.add_argument("--target", action="append", help="only this target; repeatable")
     run.add_argument("--toolchain", action="append",
-                     help="only this toolchain: yosys+nextpnr, diamond, vivado or quartus; repeatable")
+                     help=f"only this toolchain: {', '.join(_toolchains())}; repeatable")
     run.add_argument("--family", action="append", help="only this device family: ECP5, iCE40, ...; repeatable")
     run.add_argument("--rebuild", action="store_true", help="build even what the cache says is unchanged")
     run.add_argument("--changed-since", metavar="GIT_REF",
@@ -504,6 +504,12 @@ def parser() -> argparse.ArgumentParser:
     board.add_argument("--dry-run", action="store_true", help="print the openFPGALoader command line only")
     board.set_defaults(func=command_program)
     return top
+
+
+def _toolchains() -> list[str]:
+    from robobench.flows import FLOWS
+
+    return list(dict.fromkeys(flow.toolchain for flow in FLOWS))
 
 
 def _boards() -> list[str]:

@@ -56,8 +56,8 @@ def test_parse_failure_exits_2_with_path_line_expected_found(tmp_path: Path) -> 
     assert said.stderr.splitlines() == [
         f"{broken}:2: expected a complete file ending in a line break, found a cut-off last line "
         "'Total pins : 41 / 151 ( 2'",
-        f"{unknown}:1: expected a known report (yosys, nextpnr, Diamond, Radiant, Vivado, ISE, Quartus, GOWIN, "
-        "icetime), found unknown report starting 'nothing a tool wrote'",
+        f"{unknown}:1: expected a known report (yosys, nextpnr, Lattice, ISE, XST, Vivado, Quartus, GOWIN, iCEcube2, "
+        "Synplify, icetime), found unknown report starting 'nothing a tool wrote'",
     ]
 
 

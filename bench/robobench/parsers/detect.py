@@ -111,6 +111,8 @@ READERS = [
     Reader("Synplify log", lambda n, h: bool(icecube2.SYNPLIFY_TITLE.match(h)), icecube2.parse_synplify_srr),
     Reader("icetime report", lambda n, h: icetime.TITLE in h[:300], icetime.parse_report),
 ]
+# The tools whose reports are read, as the readers name them (Lattice: Diamond and Radiant).
+KNOWN_TOOLS = tuple(dict.fromkeys(reader.name.split()[0] for reader in READERS))
 REPORT_SUFFIXES = (".mrp .par .twr .srr .syr .rpt .rpt.txt .summary .log _stat.json report.json routed.json "
                    "_tr_content.html")
 REPORT_NAMES = re.compile("(" + "|".join(map(re.escape, REPORT_SUFFIXES.split())) + ")$")
@@ -150,8 +152,8 @@ def _parsed(text: str, path: str) -> tuple[list[Record], str | None]:
     reader = reader_for(Path(path).name, text)
     if reader is None:
         first = next((line.strip() for line in text.splitlines() if line.strip()), "")
-        raise UnknownReport(path, 1, "a known report (yosys, nextpnr, Diamond, Radiant, Vivado, ISE, Quartus, GOWIN, "
-                                     "icetime)", f"unknown report starting {first[:40]!r}")
+        raise UnknownReport(path, 1, f"a known report ({', '.join(KNOWN_TOOLS)})",
+                            f"unknown report starting {first[:40]!r}")
     return reader.parse(text, path), reader.top(text)
 
 
