@@ -22,7 +22,7 @@ from collections.abc import Iterator
 from robobench.errors import ParseError
 from robobench.parsers.common import CTIME, RecordMaker, iso_date, report_lines, require_complete
 from robobench.records import Record
-from robobench.taxonomy import DIAMOND, LATTICE_PACKAGES
+from robobench.taxonomy import DIAMOND, LATTICE_PACKAGES, device_key
 
 PAGE = re.compile(r"^\s+Page \d+\s*$")
 DASHES = re.compile(r"^-{5,}\s*$")
@@ -51,7 +51,8 @@ DIAMOND_TARGET = re.compile(r"^Target Device:\s+(?P<die>LFE5U\w*-\d+F|LCMXO(?:2|
 BLOCK_RAM_UNIT = {"MachXO2": "EBR9K", "MachXO3": "EBR9K", "MachXO": "EBR9K", "CrossLink": "EBR9K", "iCE40": "RAM4K",
                   "ECP2": "EBR18K", "ECP3": "EBR18K", "XP2": "EBR18K"}
 MULTIPLIER_UNIT = {"XP2": "MULT18X18B", "ECP2": "MULT18X18B", "ECP3": "MULT18X18C"}  # ECP5's is the taxonomy's
-OLD_TARGET = re.compile(r"^Target Device:\s+(?P<part>(?:LFE2|LFE3|LFXP2|LAMXO|LCMXO\d|LIF-MD)\S+)\s*$")
+# Any other part the taxonomy knows (its part patterns: ECP2, ECP3, XP2, MachXO, CrossLink), as Diamond prints it
+ANY_TARGET = re.compile(r"^Target Device:\s+(?P<part>\S+)\s*$")
 # Diamond 1 and 2 print the LUT4 breakdown first, at the total's own indent, and then the total.
 TOTAL_LUTS = re.compile(r"^(?P<indent>\s+)(?P<name>Total number of LUT4s):\s+(?P<used>\d+)\s*$")
 LUT_BREAKDOWN = ("Number of logic LUT4s", "Number of distributed RAM", "Number of distributed RAM (LUT4s)",
@@ -131,9 +132,9 @@ def _map_device(lines: list[str], text: str, tool: str) -> str | None:
             grade = GRADE.search(" ".join(lines[:20]))
             return _lattice_part(target.group("die"), target.group("package"),
                               fields.get("Target Performance"), grade.group(1)[0] if grade else None)
-        older = OLD_TARGET.match(line.strip())
-        if older:
-            return older.group("part")
+        other = ANY_TARGET.match(line.strip())
+        if other and device_key(other.group("part"))[0] is not None:
+            return other.group("part")
     return None
 
 

@@ -92,32 +92,46 @@ def parse_fit_summary(text: str, path: str) -> list[Record]:
     if "Device" not in fields or "Family" not in fields:
         raise ParseError(path, 1, "'Family' and 'Device' in the fitter summary", "none")
     _require_summary_end(pairs, fields, lines, path)
+    maker = _summary_maker(path, fields, ("Fitter Status", "Flow Status"), fields["Device"])
+    # names, statuses and "Timing Models : Final" are not counts
+    records = _summary_counts(pairs, path, maker, fields["Family"],
+                              lambda key, value: key in QUARTUS or bool(USED_OF.match(value)))
+    records += _ram_blocks(lines, path, maker, records)
+    if not any(r.resource == "logic" and r.parent is None for r in records):
+        raise ParseError(path, 1, "a logic count ('Total logic elements' or 'Logic utilization')", "none")
+    return records
+
+
+def _summary_maker(path: str, fields: dict[str, str], status_keys: tuple[str, ...], device: str | None) -> RecordMaker:
+    """The records' maker for a summary's fields: its version, its status line's date, its family."""
     version_key = next((k for k in fields if k.endswith("Version")), None)
     version = VERSION.match(fields[version_key]) if version_key else None
-    status = next((fields[k] for k in ("Fitter Status", "Flow Status") if k in fields), "")
-    date = STATUS_DATE.match(status)
-    maker = RecordMaker(path, "quartus", version.group("version") if version else None, fields["Device"], QUARTUS,
-                        iso_date(date.group("date")) if date else None, family=fields["Family"])
+    date = STATUS_DATE.match(next((fields[k] for k in status_keys if k in fields), ""))
+    return RecordMaker(path, "quartus", version.group("version") if version else None, device, QUARTUS,
+                       iso_date(date.group("date")) if date else None, family=fields["Family"])
+
+
+def _summary_counts(pairs: list[tuple[int, int, str, str]], path: str, maker: RecordMaker, family: str,
+                    wanted: Callable[[str, str], bool]) -> list[Record]:
+    """A record per ``wanted`` (key, value) pair, "N / M ( P % )" or a count, each under the total it is indented
+    under; "Total RAM Blocks" in the family's own block."""
     records: list[Record] = []
     top: tuple[int, str] | None = None
     for number_line, indent, key, value in pairs:
-        if key not in QUARTUS and not USED_OF.match(value):
-            continue  # names, statuses, "Timing Models : Final"
+        if not wanted(key, value):
+            continue
         used_of = USED_OF.match(value)
         if used_of:
             used = number(used_of.group("used"), path, number_line, f"a count for {key!r}")
             available: float | None = number(used_of.group("available"), path, number_line, "a count")
         else:
             used, available = number(value, path, number_line, f"a count for {key!r}"), None
-        unit = _ram_block_unit(fields["Family"]) if key == "Total RAM Blocks" else None
+        unit = _ram_block_unit(family) if key == "Total RAM Blocks" else None
         if top is None or indent <= top[0]:
             top = (indent, key)
             records.append(maker.count(key, used, available, unit=unit))
         else:
             records.append(maker.count(key, used, available, parent=top[1], unit=unit))
-    records += _ram_blocks(lines, path, maker, records)
-    if not any(r.resource == "logic" and r.parent is None for r in records):
-        raise ParseError(path, 1, "a logic count ('Total logic elements' or 'Logic utilization')", "none")
     return records
 
 
@@ -266,22 +280,9 @@ def parse_synthesis_summary(text: str, path: str) -> list[Record]:
     if not any(PLL_LINE.search(key) for _, _, key, _ in pairs):
         raise ParseError(path, len(lines), "the summary's PLL line (every synthesis summary counts its PLLs near its "
                          "end: the file was cut)", f"the summary ending at {pairs[-1][2]!r}")
-    version_key = next((k for k in fields if k.endswith("Version")), None)
-    version = VERSION.match(fields[version_key]) if version_key else None
-    date = STATUS_DATE.match(fields.get(SYNTHESIS_STATUS.rstrip(" :"), ""))
-    maker = RecordMaker(path, "quartus", version.group("version") if version else None, None, QUARTUS,
-                        iso_date(date.group("date")) if date else None, family=fields["Family"])
-    records: list[Record] = []
-    top: tuple[int, str] | None = None
-    for number_line, indent, key, value in pairs:
-        if key not in QUARTUS or NOT_YET.match(value):
-            continue
-        used = number(value, path, number_line, f"a count for {key!r}")
-        if top is None or indent <= top[0]:
-            top = (indent, key)
-            records.append(maker.count(key, used))
-        else:
-            records.append(maker.count(key, used, parent=top[1]))
+    maker = _summary_maker(path, fields, (SYNTHESIS_STATUS.rstrip(" :"),), None)
+    records = _summary_counts(pairs, path, maker, fields["Family"],
+                              lambda key, value: key in QUARTUS and not NOT_YET.match(value))
     if not records:
         raise ParseError(path, 1, "a count in the Analysis & Synthesis summary",
                          "'N/A' for every count (they are counted after the fitter's partition merge)")
