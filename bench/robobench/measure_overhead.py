@@ -28,8 +28,7 @@ from robobench.build import load_spec
 from robobench.errors import RobobenchError
 from robobench.fileio import write_atomically
 from robobench.machine import describe
-from robobench.measure_store import scratch_reports
-from robobench.names import STORE_NAME
+from robobench.measure_store import run, scratch_reports
 from robobench.project import current, shown
 from robobench.toolchain import tool_environment
 from robobench.toolchain.environment import DEFAULT_YOSYS_BACKEND, toolchain_identity
@@ -40,18 +39,15 @@ CORE, TARGET = "fpga-robotics:demo:pwm_leds", "ulx3s"
 RATIO_GOAL, MATRIX_NOOP_GOAL_S, ONE_NOOP_GOAL_S = 1.1, 2.0, 0.5
 
 
-def timed(command: list[str], env: dict[str, str] | None = None) -> float:
+def plain_fusesoc(env: dict[str, str]) -> float:
+    """Wall seconds of `fusesoc run` of the build, in robobench env's environment."""
+    command = [str(Path(sys.executable).parent / "fusesoc"), "run", "--target", TARGET, CORE]
     start = time.perf_counter()
     done = subprocess.run(command, cwd=current().root, capture_output=True, text=True, env=env)
     if done.returncode != 0:
         raise RobobenchError(f"{' '.join(command)} failed (exit {done.returncode}):\n"
                              f"{(done.stdout + done.stderr)[-2000:]}")
     return time.perf_counter() - start
-
-
-def robobench(reports: Path, *options: str) -> list[str]:
-    return [sys.executable, "-m", "robobench.cli", "run", "--reports", str(reports), "--store",
-            str(reports / STORE_NAME), *options]
 
 
 def summary(one: list[float], results_only: list[float], plain: list[float], one_noop: list[float],
@@ -75,7 +71,6 @@ def summary(one: list[float], results_only: list[float], plain: list[float], one
 
 def measure(args: argparse.Namespace, reports: Path) -> int:
     env = tool_environment()
-    fusesoc = [str(Path(sys.executable).parent / "fusesoc"), "run", "--target", TARGET, CORE]
     work_root = load_spec(CORE, TARGET).directory
     one, results_only, plain, one_noop, matrix_noop = [], [], [], [], []
     with tempfile.TemporaryDirectory() as scratch:
@@ -84,16 +79,16 @@ def measure(args: argparse.Namespace, reports: Path) -> int:
         narrow = ("--core", "pwm_leds", "--target", TARGET)
         for pair in range(1, args.pairs + 1):
             shutil.rmtree(work_root, ignore_errors=True)
-            plain.append(timed(fusesoc, env))
-            results_only.append(timed(robobench(copy, *narrow, "--rebuild", "--results-only")))
-            one.append(timed(robobench(copy, *narrow, "--rebuild")))
+            plain.append(plain_fusesoc(env))
+            results_only.append(run(copy, *narrow, "--rebuild", "--results-only"))
+            one.append(run(copy, *narrow, "--rebuild"))
             print(f"pair {pair}: robobench {one[-1]:.1f} s, --results-only {results_only[-1]:.1f} s, fusesoc "
                   f"{plain[-1]:.1f} s", flush=True)
         for _ in range(args.noops):
-            one_noop.append(timed(robobench(copy, *narrow)))
-        first_matrix_noop = timed(robobench(copy))
+            one_noop.append(run(copy, *narrow))
+        first_matrix_noop = run(copy)
         for _ in range(args.noops):
-            matrix_noop.append(timed(robobench(copy)))
+            matrix_noop.append(run(copy))
     rows = summary(one, results_only, plain, one_noop, first_matrix_noop, matrix_noop)
     lines = [
         "# What the pipeline costs over the tools it runs",

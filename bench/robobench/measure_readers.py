@@ -82,7 +82,7 @@ def score(figure: Figure, records: list[Record] | None) -> bool:
         derived = figure.kind == "fmax_derived"
         return any(r.clock == figure.name and r.fmax_mhz is not None
                    and abs(r.fmax_mhz - figure.value) <= FMAX_TOLERANCE_MHZ
-                   and bool(getattr(r, "derived", False)) == derived for r in clocks)
+                   and bool(r.derived) == derived for r in clocks)
     top = [r for r in records if r.resource == figure.kind and r.unit == figure.name and r.parent is None]
     if not top or not math.isclose(sum(r.used or 0.0 for r in top), figure.value):
         return False
@@ -127,7 +127,7 @@ def measure(args: argparse.Namespace, reports: Path) -> int:
         "",
         "| tool | reports | figures | read right | share |",
         "|---|---|---|---|---|",
-        *(f"| {tool} | {len({f.file for f in figures if f.file.startswith(tool + '/')})} | {len(marks)} | "
+        *(f"| {tool} | {sum(name.startswith(tool + '/') for name in files)} | {len(marks)} | "
           f"{sum(marks)} | {100 * sum(marks) / len(marks):.1f} % |" for tool, marks in sorted(by_tool.items())),
         f"| all | {len(files)} | {len(figures)} | {len(figures) - len(wrong)} | "
         f"{100 * (len(figures) - len(wrong)) / len(figures):.1f} % |",

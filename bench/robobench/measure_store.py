@@ -48,10 +48,11 @@ def scratch_reports(reports: Path) -> None:
     shutil.copytree(current().own_reports / "baseline", reports / "baseline")
 
 
-def run(reports: Path) -> float:
+def run(reports: Path, *options: str) -> float:
+    """Wall seconds of one `robobench run` into ``reports`` (its store there too), its own process as a user's."""
     start = time.perf_counter()
     done = subprocess.run([sys.executable, "-m", "robobench.cli", "run", "--reports", str(reports), "--store",
-                           str(reports / STORE_NAME)], cwd=current().root, capture_output=True, text=True)
+                           str(reports / STORE_NAME), *options], cwd=current().root, capture_output=True, text=True)
     if done.returncode != 0:
         raise SystemExit(f"robobench run failed (exit {done.returncode}):\n{(done.stdout + done.stderr)[-3000:]}")
     return time.perf_counter() - start

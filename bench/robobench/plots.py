@@ -172,8 +172,9 @@ def fmax(results: pd.DataFrame, directory: Path) -> list[Path]:
     clocks = results[(results["resource"] == "fmax_mhz") & results["design"].isin([*APPS, "self_balancing"])]
     # in a fixed order: the table's rows come in the order the builds finished, which a fresh run changes
     clocks = clocks.sort_values(["family", "design", "target", "clock"], key=lambda column: column.astype(str))
-    families = list(dict.fromkeys(clocks["family"].fillna("unknown family").astype(str)))
-    counts = [int((clocks["family"].fillna("unknown family").astype(str) == f).sum()) for f in families] or [1]
+    family_of = clocks["family"].fillna("unknown family").astype(str)
+    families = list(dict.fromkeys(family_of))
+    counts = [int((family_of == f).sum()) for f in families] or [1]
     # a row per family, each as wide as its bars need: the widths differ, the bars do not
     figure, axes = subplots(len(counts), 1, figsize=(max(8.0, 0.36 * max(counts)), 2.9 * len(counts)),
                             squeeze=False)
@@ -181,7 +182,7 @@ def fmax(results: pd.DataFrame, directory: Path) -> list[Path]:
     if clocks.empty:
         flat[0].text(0.5, 0.5, "no app built", ha="center", va="center")
     for axis, family in zip(flat, families, strict=False):
-        group = clocks[clocks["family"].fillna("unknown family").astype(str) == family]
+        group = clocks[family_of == family]
         values = group["fmax_mhz"].astype(float).to_numpy()
         goals = FMAX_MARGIN * group["constraint_mhz"].astype(float).to_numpy()
         colors = [MISSED if value < goal else MET for value, goal in zip(values, goals, strict=True)]  # NaN: met
