@@ -46,6 +46,7 @@ class Figure:
     value: float | None
     available: float | None
     line: int  # in HEADLINES.tsv
+    read: str | None = None  # the file's own verdict on today's readers, "right" or "wrong" (its test checks it)
 
 
 def read_headlines(path: Path) -> list[Figure]:
@@ -54,7 +55,7 @@ def read_headlines(path: Path) -> list[Figure]:
         for number, row in enumerate(csv.DictReader(handle, delimiter="\t"), start=2):
             try:
                 figures.append(Figure(row["file"], row["class"], row["unit"], _number(row["used"]),
-                                      _number(row["available"]), number))
+                                      _number(row["available"]), number, row.get("read") or None))
             except (KeyError, ValueError, TypeError):
                 raise RobobenchError(f"{path}:{number}: expected file, class, unit, used, available separated by "
                                      f"tabs (used and available numbers or empty), found {row}") from None

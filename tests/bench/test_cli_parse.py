@@ -3,7 +3,6 @@
 
 from __future__ import annotations
 
-import csv
 import json
 import subprocess
 import sys
@@ -15,6 +14,7 @@ from cli_runner import robobench
 
 from conftest import FIXTURES
 from repository import REPOSITORY
+from robobench.measure_readers import read_headlines
 from robobench.schema import RESULTS, blank, read_table
 from robobench.store import load
 
@@ -26,8 +26,7 @@ CONTRACT_KEYS = {"file", "tool", "tool_version", "device", "family", "resource",
 def test_parse_json_lines_carry_the_contract_keys(fixture_text) -> None:
     fixture_text("quartus/quartus18.1.1_cyclone10lp_10cl025_cyc1000.fit.summary")  # a missing fixture fails by name
     # the corpus's files that the readers refuse, rightly or not yet (HEADLINES.tsv), are the corpus test's
-    rows = list(csv.DictReader((FIXTURES / "HEADLINES.tsv").open(newline=""), delimiter="\t"))
-    refused = {row["file"] for row in rows if row["class"] == "refused" or row["read"] == "wrong"}
+    refused = {f.file for f in read_headlines(FIXTURES / "HEADLINES.tsv") if f.kind == "refused" or f.read == "wrong"}
     quartus = [str(p) for p in sorted((FIXTURES / "quartus").iterdir()) if f"quartus/{p.name}" not in refused]
     said = robobench("parse", *quartus, str(FIXTURES / "icetime"), "--json")
     assert said.returncode == 0, said.stderr

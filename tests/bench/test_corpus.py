@@ -18,8 +18,6 @@ from robobench.measure_readers import HEADLINES, Figure, read_corpus, read_headl
 CORPUS = REPOSITORY / "tests" / "fixtures" / "reports"
 FIGURES = read_headlines(CORPUS / HEADLINES)
 PARSED = read_corpus(CORPUS, sorted({f.file for f in FIGURES}))
-READ = {number: row["read"] for number, row in enumerate(
-    csv.DictReader((CORPUS / HEADLINES).open(newline=""), delimiter="\t"), start=2)}
 
 
 def test_every_figure_names_a_corpus_file_with_its_source() -> None:
@@ -31,7 +29,7 @@ def test_every_figure_names_a_corpus_file_with_its_source() -> None:
 
 @pytest.mark.parametrize("figure", FIGURES, ids=lambda f: f"{f.file}:{f.kind}:{f.name}")
 def test_a_figure_is_read_as_the_corpus_says(figure: Figure) -> None:
-    expected = READ[figure.line]
+    expected = figure.read
     assert expected in ("right", "wrong"), f"HEADLINES.tsv:{figure.line}: read is right or wrong"
     got = "right" if score(figure, PARSED[figure.file]) else "wrong"
     assert got == expected, (f"HEADLINES.tsv:{figure.line}: {figure.file} {figure.kind} {figure.name} "
