@@ -29,6 +29,7 @@ from robobench.fileio import write_atomically
 from robobench.parsers.detect import noting, parse_file
 from robobench.project import current, shown
 from robobench.records import Record
+from robobench.taxonomy import CLASSES
 
 HEADLINES = "HEADLINES.tsv"
 OUT = Path("readers.md")  # in the reports directory
@@ -59,6 +60,9 @@ def read_headlines(path: Path) -> list[Figure]:
             except (KeyError, ValueError, TypeError):
                 raise RobobenchError(f"{path}:{number}: expected file, class, unit, used, available separated by "
                                      f"tabs (used and available numbers or empty), found {row}") from None
+            if row["class"] not in (*CLASSES, *KINDS):
+                raise RobobenchError(f"{path}:{number}: expected a class ({', '.join((*CLASSES, *KINDS))}), found "
+                                     f"{row['class']!r}")
     return figures
 
 
@@ -78,10 +82,10 @@ def score(figure: Figure, records: list[Record] | None) -> bool:
         return bool(records) and all(r.tool_version == figure.name for r in records)
     clocks = [r for r in records if r.resource == "fmax_mhz"]
     if figure.kind == "nofmax":
-        return not any(r.clock == figure.name or not figure.name for r in clocks)
+        return not any((r.clock or "") == figure.name or not figure.name for r in clocks)
     if figure.kind in ("fmax", "fmax_derived"):
         derived = figure.kind == "fmax_derived"
-        return any(r.clock == figure.name and r.fmax_mhz is not None
+        return any((r.clock or "") == figure.name and r.fmax_mhz is not None
                    and abs(r.fmax_mhz - figure.value) <= FMAX_TOLERANCE_MHZ
                    and bool(r.derived) == derived for r in clocks)
     top = [r for r in records if r.resource == figure.kind and r.unit == figure.name and r.parent is None]

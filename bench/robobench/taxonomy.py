@@ -21,6 +21,8 @@ from __future__ import annotations
 import re
 
 ClassUnit = tuple[str, str]
+# Every resource class a table below maps a name to (tests/bench/test_taxonomy.py holds each table to it).
+CLASSES = ("logic", "ff", "carry", "bram", "lutram", "dsp", "io", "pll", "clock_buffer", "other")
 
 # The constant drivers a vendor's synthesis report (Synplify) or nextpnr's Gowin utilisation lists as cells: no
 # hardware, so their readers drop them. (yosys' cell counts keep them, as its own 'Number of cells' does.)

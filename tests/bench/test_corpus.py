@@ -56,3 +56,17 @@ def test_a_bad_headline_line_names_its_line(tmp_path: Path) -> None:
     bad.write_text("file\tclass\tunit\tused\tavailable\nx.rpt\tlogic\tLUT4\tmany\t\n")
     with pytest.raises(Exception, match=r"HEADLINES.tsv:2: expected file, class, unit, used, available"):
         read_headlines(bad)
+
+
+def test_a_headline_of_no_known_class_names_its_line(tmp_path: Path) -> None:
+    bad = tmp_path / HEADLINES
+    bad.write_text("file\tclass\tunit\tused\tavailable\nx.rpt\tlogic\tLUT4\t3\t\nx.rpt\tlut\tLUT4\t3\t\n")
+    with pytest.raises(Exception, match=r"HEADLINES.tsv:3: expected a class \(logic, ff, .*\), found 'lut'"):
+        read_headlines(bad)
+
+
+def test_a_critical_path_with_no_clock_named_is_scored_by_its_empty_name() -> None:
+    """icetime names no clock: its figure's clock is empty, and only an Fmax of no clock matches it."""
+    file = "icetime/icetime_up5k_picosoc_hardware.rpt"
+    assert score(Figure(file, "fmax", "", 14.65, None, 0), PARSED[file])
+    assert not score(Figure(file, "fmax", "clk", 14.65, None, 0), PARSED[file])

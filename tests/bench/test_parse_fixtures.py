@@ -79,7 +79,8 @@ HEADLINES: dict[str, dict] = {
             "PIO (prelim) bonded": (11, 118), "SLICE": (704, 21924), "PLL": (1, 4)}),
     D + "diamond3.13_lfe5u85f_sdr_hls_top_impl.twr": dict(
         device="LFE5U-85F-6BG381", version="3.13.0.56.2", fmax={
-            'FREQUENCY NET "clk"': (44.111, 100.0, False), 'FREQUENCY PORT "clk25_0__io"': (200.0, 25.0, True)}),
+            # its PORT "clk25_0__io" preference scores 0 items: the 200 MHz is a pad's pulse width, no Fmax
+            'FREQUENCY NET "clk"': (44.111, 100.0, False)}),
     D + "diamond3.8_lfe5u25f_reveal_ecp5_impl1.twr": dict(
         device="LFE5U-25F-6MG285", version="3.8.0.115.3", fmax={'FREQUENCY NET "clk1"': (159.033, 77.5, True)}),
     "radiant/radiant2024.1_ice40up5k_lab7_impl_1.mrp": dict(
@@ -438,8 +439,7 @@ def test_every_fixture_is_covered(fixture_text) -> None:
     sources, _ = fixture_text("SOURCES.tsv")
     listed = {"/".join(line.split("\t")[:2]) for line in sources.splitlines()[1:] if line.strip()}
     corpus = {figure.file for figure in read_headlines(REPOSITORY / "tests" / "fixtures" / "reports" / "HEADLINES.tsv")}
-    assert listed - set(HEADLINES) - corpus == {"radiant/radiant2024.1_ice40up5k_lab7_impl_1.twr", GOWIN_OUT_OF_BSRAM,
-                                       ICE40_ROUTED, GATEMATE_ROUTED, ICECUBE2_ROUTER}
+    assert listed - set(HEADLINES) - corpus == set()
 
 
 GOWIN_OUT_OF_BSRAM = "nextpnr/nextpnr-himbaechel-gowin-0.11.1_gw2ar18_follower_1cam_vga_nextpnr.log"
@@ -452,12 +452,17 @@ def test_an_ice40_routed_netlist_gives_no_counts(fixture_text) -> None:
     assert parse_text(*fixture_text(ICE40_ROUTED)) == []
 
 
-def test_a_place_and_route_that_stopped_is_refused_where_it_stopped(fixture_text) -> None:
-    """Its verdict is tests/bench/test_does_not_fit.py's; as a report of resources it is a cut run."""
+def test_a_place_and_route_that_stopped_is_read_for_its_utilisation(fixture_text) -> None:
+    """Its verdict is tests/bench/test_does_not_fit.py's; its utilisation block is whole (57 of 46 BSRAM is what
+    the placer needed), its Fmax lines are the placer's estimates: none is read, and the note says why."""
     text, path = fixture_text(GOWIN_OUT_OF_BSRAM)
-    with pytest.raises(ParseError, match=r"_vga_nextpnr\.log:133: expected nextpnr's closing 'Info: Program "
-                                         r"finished normally\.', found end of file$"):
-        parse_text(text, path)
+    with pytest.warns(ReportNote, match=r"_vga_nextpnr\.log:132: the run stopped on \"Unable to place cell"):
+        records = {r.native_name: r for r in parse_text(text, path)}
+    assert (records["BSRAM"].used, records["BSRAM"].available) == (57, 46)
+    assert not any(r.resource == "fmax_mhz" for r in records.values())
+    cut = text[:text.index("ERROR: Unable to place")]  # the same log cut before nextpnr stopped: refused
+    with pytest.raises(ParseError, match="expected nextpnr's closing"):
+        parse_text(cut, path)
 
 
 

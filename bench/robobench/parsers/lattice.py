@@ -20,7 +20,7 @@ import re
 from collections.abc import Iterator
 
 from robobench.errors import ParseError
-from robobench.parsers.common import CTIME, RecordMaker, iso_date, report_lines, require_complete
+from robobench.parsers.common import CTIME, RecordMaker, iso_date, note, report_lines, require_complete
 from robobench.records import Record
 from robobench.taxonomy import DIAMOND, LATTICE_PACKAGES, device_key
 
@@ -65,6 +65,7 @@ PAR_LINE = re.compile(r"^(?P<indent>\s+)(?P<name>\S.*?)?\s+(?P<used>\d+)/(?P<ava
                       r"(?P<kind>used|bonded)\s*$")
 PREFERENCE = re.compile(r'^Preference: FREQUENCY (?P<kind>NET|PORT) "(?P<name>[^"]+)"\s+'
                         r"(?P<constraint>\d+(?:\.\d+)?) MHz(?:\s+PAR_ADJ\s+\d+(?:\.\d+)?)?\s*;")
+SCORED = re.compile(r"^\s+(?P<items>\d+) items scored, ")
 MAX_FREQUENCY = re.compile(r"^(?P<verdict>Report|Warning):\s+(?P<fmax>\d+(?:\.\d+)?)\s*MHz is the maximum "
                            r"frequency for this preference\.")
 
@@ -243,7 +244,7 @@ def parse_par_report(text: str, path: str) -> list[Record]:
     if start is None:
         raise ParseError(path, 1, "a 'Device utilization summary:' block", "none")
     records: list[Record] = []
-    top: tuple[int, str] | None = None
+    top: tuple[int, Record] | None = None
     for index, match in _par_lines(lines, start + 1, path):
         used, available = float(match.group("used")), float(match.group("available"))
         name, indent = match.group("name"), len(match.group("indent"))
@@ -251,17 +252,35 @@ def parse_par_report(text: str, path: str) -> list[Record]:
         if match.group("kind") == "bonded":
             if top is None or name is not None:
                 raise ParseError(path, index + 1, "a 'bonded' line under a PIO line", repr(lines[index].strip()))
-            records.append(maker.count(f"{top[1]} bonded", used, available, parent=top[1]))
+            records.append(_part_of(top[1], maker.count(f"{top[1].native_name} bonded", used, available)))
         elif name is None:
             raise ParseError(path, index + 1, "a resource name", repr(lines[index].strip()[:40]))
         elif top is None or indent <= top[0]:
-            top = (indent, name)
-            records.append(maker.count(name, used, available, unit=unit))
+            top = (indent, maker.count(name, used, available, unit=unit))
+            records.append(top[1])
         else:
-            records.append(maker.count(name, used, available, parent=top[1], unit=unit))
+            records.append(_part_of(top[1], maker.count(name, used, available, unit=unit)))
     if not records:
         raise ParseError(path, start + 2, "utilization lines", "none")
+    # A block the design leaves unused is not in the summary; the Clock Report still counts the PLLs.
+    if not any(r.resource == "pll" for r in records):
+        plls = next((PAR_CLOCK_PLL.match(line) for line in lines[start:] if PAR_CLOCK_PLL.match(line)), None)
+        if plls:
+            records.append(maker.count("PLL", float(plls.group("used")), float(plls.group("available"))))
+        elif not lines[-1].rstrip().endswith("All rights reserved."):  # a .par closes with the copyright lines
+            note(path, len(lines), "cut before its Clock Report: the summary is read, without the PLL count")
     return records
+
+
+PAR_CLOCK_PLL = re.compile(r"^\s+PLL\s+:\s+(?P<used>\d+) out of (?P<available>\d+)\b")
+
+
+def _part_of(top: Record, row: Record) -> Record:
+    """An indented row is part of the row above it only where both count in one class and unit: Radiant's LUT
+    and REG lines under "SLICE (est.)", and a PIO's "bonded" count against the package's pins, are figures of
+    their own."""
+    same = (row.resource, row.unit) == (top.resource, top.unit)
+    return dataclasses.replace(row, parent=top.native_name if same else None)
 
 
 def parse_trace_report(text: str, path: str) -> list[Record]:
@@ -294,6 +313,10 @@ def parse_trace_report(text: str, path: str) -> list[Record]:
             if preference is None:
                 raise ParseError(path, setup + offset + 1, 'Preference: FREQUENCY NET|PORT "name" X MHz ;',
                                  repr(joined[:60]))
+            continue
+        scored = SCORED.match(line)
+        if scored and preference is not None and int(scored.group("items")) == 0:
+            preference = None  # no path analysed: the limit it would report is a pin's pulse width, no Fmax
             continue
         found = MAX_FREQUENCY.match(line)
         if found and preference is not None:

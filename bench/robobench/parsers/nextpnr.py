@@ -7,9 +7,11 @@ prefix says how the clock fared, not whether it is a figure: ``Info:`` when met,
 ``--timing-allow-fail``, ``ERROR:`` when failed otherwise (nextpnr's timing log, 0.1 to 0.11).
 GateMate's log prints its one utilisation before the CPEs are repacked after placement (its LUT-tree, adder and
 bridge counts change): it is read with a note, and the report JSON holds the final counts.
-A log without nextpnr's closing "Program finished normally." is read only when it was cut after its last
-figure (its utilisation, and Fmax lines after "Routing complete."), with a note that says so; else it is a cut
-or failed run, refused.
+A log without nextpnr's closing "Program finished normally." is read when it was cut after its last figure
+(its utilisation, and Fmax lines after "Routing complete."), or when nextpnr stopped on an error and closed it
+with its "N warnings, M errors" count (a placement that ran out of BELs: the utilisation block is whole, its
+Fmax lines are the placer's estimates and dropped), each with a note that says so; else it is a cut run,
+refused.
 """
 
 from __future__ import annotations
@@ -21,14 +23,17 @@ from robobench.parsers.common import RecordMaker, load_json, note, report_lines,
 from robobench.records import Record
 from robobench.taxonomy import CONSTANT_DRIVERS, GATEMATE, GOWIN, NEXUS, OPEN_FLOW
 
-# nextpnr names a clock by its global net: "$glbnet$clk$TRELLIS_IO_IN", "clk$SB_IO_IN_$glb_clk".
-CLOCK_NET = re.compile(r"^(?:\$glbnet\$)?(?P<name>.+?)(?:\$TRELLIS_IO_IN|\$SB_IO_IN(?:_\$glb_clk)?|\$glb_clk)?$")
+# nextpnr names a clock by its global net: "$glbnet$clk$TRELLIS_IO_IN", "clk$SB_IO_IN_$glb_clk", or by the
+# input buffer yosys put on its pin, "$iopadmap$clk_a" (GateMate).
+CLOCK_NET = re.compile(r"^(?:\$glbnet\$)?(?:\$iopadmap\$)?(?P<name>.+?)"
+                       r"(?:\$TRELLIS_IO_IN|\$SB_IO_IN(?:_\$glb_clk)?|\$glb_clk)?$")
 UTILISATION = re.compile(r"^Info: Device utilisation:\s*$")
 BEL_LINE = re.compile(r"^Info:\s+(\S+):\s+(\d+)/\s*(\d+)\s+\d+%\s*$")
 FMAX_LINE = re.compile(r"^(?:Info|Warning|ERROR): Max frequency for clock\s+'(?P<net>[^']+)': "
                        r"(?P<fmax>\d+(?:\.\d+)?) MHz"
                        r" \((?P<verdict>PASS|FAIL) at (?P<constraint>\d+(?:\.\d+)?) MHz\)\s*$")
 FINISHED = "Info: Program finished normally."
+STOPPED = re.compile(r"^\d+ warnings?, [1-9]\d* errors?$")  # nextpnr's closing count after it stopped on an error
 REPACKED = "Info: Repacking CPEs.."  # GateMate, after placement: its CPE counts change
 ROUTED = "Info: Routing complete."
 VERSION_IN_CREATOR = re.compile(r"\(Version nextpnr-(\S+?)\)")
@@ -223,7 +228,9 @@ def parse_log(text: str, path: str, tool: str = "nextpnr", tool_version: str | N
     finished = any(line.strip() == FINISHED for line in lines[-5:])
     routed = max((i for i, line in enumerate(lines) if line.strip() == ROUTED), default=None)
     fmax_lines = [(i, match) for i, match in ((i, FMAX_LINE.match(line)) for i, line in enumerate(lines)) if match]
-    if not finished and (routed is None or not any(i > routed for i, _ in fmax_lines)):
+    error = next((i for i, line in enumerate(lines) if line.startswith("ERROR: ")), None)
+    stopped = not finished and error is not None and bool(STOPPED.match(lines[-1].strip()))
+    if not finished and not stopped and (routed is None or not any(i > routed for i, _ in fmax_lines)):
         raise ParseError(path, len(lines), f"nextpnr's closing {FINISHED!r}", "end of file")
     starts = [i for i, line in enumerate(lines) if UTILISATION.match(line)]
     if not starts:
@@ -236,7 +243,10 @@ def parse_log(text: str, path: str, tool: str = "nextpnr", tool_version: str | N
         bels.append((match.group(1), int(match.group(2)), int(match.group(3))))
     if not bels:
         raise ParseError(path, starts[-1] + 2, "'BEL: used/ available' lines", repr(lines[starts[-1] + 1][:40]))
-    if not finished:
+    if stopped:
+        note(path, error + 1, f"the run stopped on {lines[error][7:60]!r}: its utilisation is read, no Fmax")
+        fmax_lines = []
+    elif not finished:
         note(path, len(lines), f"cut after its last figure (no {FINISHED!r}): read to the Fmax after routing")
         fmax_lines = [(i, match) for i, match in fmax_lines if i > routed]
     family = family_from_bels([b[0] for b in bels])
