@@ -22,9 +22,11 @@ from functools import cache
 from importlib import metadata
 from pathlib import Path
 
+from fusesoc.coremanager import DependencyError
+
 from robobench import flows
 from robobench.build import BuildOutcome, BuildSpec, build_and_judge, outcome_of, read_reports
-from robobench.cores import get_core, input_files, libraries_digest, target_flags, target_parameters
+from robobench.cores import get_core, input_files, libraries_digest, target_flags, target_parameters, unresolved
 from robobench.digest import code_digest
 from robobench.fileio import kept_or_made, write_atomically
 from robobench.parsers.builddir import VERDICT_FILE
@@ -147,7 +149,13 @@ def remembered_records(spec: BuildSpec, key: str) -> list[Record]:
 def build_or_reuse(spec: BuildSpec, env: Mapping[str, str], use_cache: bool = True) -> BuildOutcome:
     """Reuse the last build when its key is current, else build and remember the key of a finished build (one that
     succeeded, or that did not fit: a result). A stop while it builds raises interrupt.Stopped, key unwritten."""
-    key = build_key(spec, env)
+    try:
+        key = build_key(spec, env)
+    except DependencyError as error:  # a core or generator its libraries lack: this build fails, not the run
+        log = spec.directory.with_name(spec.directory.name + ".log")
+        reason = unresolved(error)
+        write_atomically(log, f"{reason}\n{error.msg}\n")
+        return BuildOutcome(spec, 1, 0.0, log, unfinished=reason)
     if use_cache and is_current(spec, key):
         work_root = spec.directory
         returncode = 1 if (work_root / VERDICT_FILE).is_file() else 0  # it did not fit, and still would not

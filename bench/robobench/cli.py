@@ -20,7 +20,7 @@ from pathlib import Path
 from robobench import interrupt
 from robobench import project as projects
 from robobench.errors import RobobenchError
-from robobench.names import REPORT_NAME
+from robobench.names import PAPER_TABLES, REPORT_NAME
 from robobench.parsers.common import ReportNote
 from robobench.project import Project, shown
 
@@ -52,7 +52,8 @@ def command_run(args: argparse.Namespace, project: Project) -> int:
     entries = matrix.select(args.core, args.target, args.toolchain, args.family, args.changed_since)
     if args.list:
         print(json.dumps([{"core": e.core_name, "design": e.design, "target": e.target, "flow": e.flow,
-                           "program": e.program} for e in entries]))
+                           "program": e.program, **({"problem": e.problem} if e.problem else {})}
+                          for e in entries]))
         return 0
     from robobench import pipeline  # the builds, parsers, tables and plots: not for --list
     from robobench.tables import load_mapping
@@ -129,7 +130,8 @@ def command_tables(args: argparse.Namespace, project: Project) -> int:
     if not store.exists():
         raise RobobenchError(f"{store}: no results store; `robobench run` and `robobench import` write it")
     written = write_every_table(latest_runs(measured(store)), project.reports / "tables",
-                                read_builds(args.results or project.results), load_mapping(args.columns))
+                                read_builds(args.results or project.results), load_mapping(args.columns),
+                                project.declares_paper)
     print(f"wrote {len(written)} files to {shown(project.reports / 'tables')}")
     return 0
 
@@ -157,6 +159,9 @@ def command_goals(args: argparse.Namespace, project: Project) -> int:
     from robobench.goals import write_goals
     from robobench.results import read_results
 
+    if not project.declares_paper:
+        raise RobobenchError(f"the goals are the paper's designs', and {project.root} holds no published tables "
+                             f"({project.relative(project.own_reports / PAPER_TABLES)})")
     path, text = write_goals(read_results(args.results or project.results), project.reports)
     print(text, end="")
     print(f"wrote {shown(path)}")
@@ -414,8 +419,8 @@ def parser() -> argparse.ArgumentParser:
     gate = commands.add_parser("regress", parents=[results, reports],
                                help="compare a run with the committed baseline; exit 1 on a regression")
     gate.add_argument("--baseline", type=DIRECTORY, metavar="DIR",
-                      help="directory with results.csv and rules.toml (default: baseline/ of the reports directory; "
-                           "of a --reports DIR that has none, the project's reports/baseline/, read only)")
+                      help="directory with results.csv and, optionally, rules.toml (default: baseline/ of the reports "
+                           "directory; of a --reports DIR that has none, the project's reports/baseline/, read only)")
     gate.add_argument("--update-baseline", action="store_true",
                       help="accept the run: its builds' rows replace theirs in the baseline (written to baseline/ of "
                            "the reports directory, or --baseline)")

@@ -5,13 +5,15 @@ from __future__ import annotations
 
 import hashlib
 import os
+import re
 from functools import cache
 from pathlib import Path
 
+from fusesoc.coremanager import DependencyError
 from fusesoc.vlnv import Vlnv
 
 from robobench.errors import RobobenchError
-from robobench.project import current
+from robobench.project import CONF_NAME, current
 
 HDL_FILE_TYPES = ("verilogSource", "systemVerilogSource")
 
@@ -84,6 +86,19 @@ def target_options(core, target: str) -> dict[str, object]:
     """The options of a target's flow (edalize's older tool API, diamond and quartus, keeps them per tool)."""
     flags = target_flags(core, target)
     return dict(core.get_tool_options(flags) if "tool" in flags else core.get_flow_options(flags))
+
+
+MISSING = re.compile(r"<- '(?P<package>[A-Za-z0-9_]+) ")  # fusesoc's solver: a requirement no library provides
+
+
+def unresolved(error: DependencyError) -> str:
+    """Why fusesoc cannot resolve a target, in a user's words: the cores it depends on that no library of the
+    project's fusesoc.conf has (fusesoc names them as packages: "fusesoc_utils_generators" is
+    fusesoc:utils:generators, "award__winning" award-winning)."""
+    names = dict.fromkeys(":".join(match.group("package").replace("__", "-").split("_"))
+                          for match in MISSING.finditer(str(error.msg or "")))
+    missing = f"{', '.join(names)}, in no library of the project's {CONF_NAME}" if names else str(error.msg)
+    return f"fusesoc cannot resolve its dependencies: {missing}"
 
 
 def _dependency_tree(vlnv: str, target: str) -> tuple[object, dict[str, object], tuple[object, ...]]:

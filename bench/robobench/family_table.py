@@ -20,6 +20,7 @@ import pandas as pd
 from robobench.build import FRAME_SIZES
 from robobench.cores import target_parameters
 from robobench.fileio import write_atomically
+from robobench.flows import OPEN_TOOLCHAIN
 from robobench.matrix import matrix
 from robobench.paper import LIKE_FOR_LIKE_TARGET
 from robobench.schema import blank, cell_text
@@ -36,7 +37,7 @@ from robobench.tables import (
     summed,
     xc7_block_ram_tiles,
 )
-from robobench.taxonomy import family_of
+from robobench.taxonomy import BLOCK_BITS, FAMILY_UNITS, family_of
 
 APPS = ("follower_1cam", "follower_2cam", "tracker_3cam", "self_balancing")
 NUMBER = 5
@@ -53,26 +54,85 @@ class Family:
     tool: str                   # the report tool whose counts are read: nextpnr-* (placed), or yosys (estimate)
     logic: str                  # the family's logic unit
     block: str                  # its block RAM unit
-    block_bits: int             # the bits one block holds
     why_not: str = ""           # why nothing is built here yet, for a family without a flow
+
+    @property
+    def block_bits(self) -> int:
+        """The bits one block holds (0 for a unit the part table does not size)."""
+        return BLOCK_BITS.get(self.block, 0)
 
 
 FAMILIES = (
     Family("ECP5", "ULX3S, LFE5U-85F, yosys + nextpnr-ecp5 (VGA screen)", LIKE_FOR_LIKE_TARGET, "nextpnr-ecp5", "LUT4",
-           "DP16KD", 18432),
+           "DP16KD"),
     Family("iCE40", "Alhambra II, iCE40HX4K, yosys + nextpnr-ice40 (headless)", "alhambra2", "nextpnr-ice40", "LC",
-           "RAM4K", 4096),
+           "RAM4K"),
     Family("Gowin", "Tang Nano 20K, GW2AR-18, yosys + nextpnr-himbaechel-gowin (headless)", "tangnano20k",
-           "nextpnr-himbaechel-gowin", "LUT4", "BSRAM", 18432),
+           "nextpnr-himbaechel-gowin", "LUT4", "BSRAM"),
     Family("Lattice Nexus", "CrossLink-NX EVN, LIFCL-40, yosys + nextpnr-nexus + prjoxide (VGA screen; the camera apps "
-           "at 25 MHz)", "crosslink_nx_evn", "nextpnr-nexus", "LUT4", "EBR", 18432),
+           "at 25 MHz)", "crosslink_nx_evn", "nextpnr-nexus", "LUT4", "EBR"),
     Family("GateMate", "CCGM1A1, yosys + nextpnr-himbaechel-gatemate + gmpack (pins left to the placer)",
-           "gatemate", "nextpnr-himbaechel-gatemate", "CPE_LT", "RAM_HALF", 20480),
+           "gatemate", "nextpnr-himbaechel-gatemate", "CPE_LT", "RAM_HALF"),
     Family("Xilinx 7-series, estimate", "Nexys4 DDR, XC7A100T, yosys synth_xilinx (synthesis only, not placed)",
-           "nexys4ddr_yosys", "yosys", "LUT6", "RAMB36 tile", 36864),
+           "nexys4ddr_yosys", "yosys", "LUT6", "RAMB36 tile"),
     Family("Cyclone 10 LP, estimate", "10CL080, yosys synth_intel, M9K blocks by yosys' rules (synthesis only, "
-           "not placed)", "c10lp_yosys", "yosys", "LE", "M9K", 9216),
+           "not placed)", "c10lp_yosys", "yosys", "LE", "M9K"),
 )
+ROWS = ("frame", "logic", "flip-flops", "block RAM", "block RAM bits", "DSP", "IO", "Fmax")
+LEGEND = ("Counts are what the tools placed (nextpnr), or for an estimate what yosys mapped; percentages are of the "
+          "part's rated capacity (bench/robobench/taxonomy.py). Block RAM bits are the capacity of the blocks used, "
+          "not the bits stored.")
+
+
+@dataclass(frozen=True)
+class Layout:
+    """What Table 5 shows: a block per family with the apps as columns. This project's is the paper's robots on
+    its boards (:data:`OWN`); another project's is :func:`derived` from what it built."""
+
+    families: tuple[Family, ...]
+    apps: tuple[str, ...]
+    headings: dict[str, str]
+    rows: tuple[str, ...]
+    legend: str
+    title: str = TITLE
+
+
+OWN = Layout(FAMILIES, APPS, {**HEADINGS, "self_balancing": "Self-balancing"}, ROWS,
+             LEGEND + " Each family's board and frame size differ (the headless boards keep no frame buffer): compare "
+             "a family's rows with each other, and across families only with its board's note in mind.")
+
+
+def derived(results: pd.DataFrame, builds: pd.DataFrame | None = None) -> Layout:
+    """Another project's Table 5: a block per target it built with the open tools (its part's family, the
+    family's units, nextpnr's placed counts or yosys' estimate), its designs as columns (a design whose builds
+    all failed too, each cell saying why)."""
+    built = results[(results["toolchain"] == OPEN_TOOLCHAIN) & results["resource"].ne("seconds")]
+    families = []
+    for target, rows in built.groupby("target", sort=True):
+        tools = sorted(set(rows["tool"].dropna()))
+        tool = next((t for t in tools if t.startswith("nextpnr")), "yosys")
+        parts = rows["device"].dropna()
+        part = str(parts.iloc[0]) if len(parts) else None
+        known = rows["family"].dropna()
+        family = family_of(part) or (str(known.iloc[0]) if len(known) else None)
+        # the family's own units where the part table knows them (a bram class the design leaves empty has no
+        # rows to tell it); yosys' estimate counts its cells in its own logic unit
+        units = FAMILY_UNITS.get(family or "", {})
+        logic = _unit(rows, tool, "logic") if tool == "yosys" else units.get("logic") or _unit(rows, tool, "logic")
+        block = units.get("bram") or _unit(rows, tool, "bram")
+        how = "placed" if tool != "yosys" else "synthesis only, not placed"
+        families.append(Family(f"{family or 'unknown family'}, {target}", f"{part or 'no part named'}, {tool} ({how})",
+                               str(target), tool, logic, block))
+    tried = set() if builds is None else set(builds[builds["toolchain"] == OPEN_TOOLCHAIN]["design"])
+    apps = tuple(sorted(set(built["design"]) | tried))
+    return Layout(tuple(families), apps, {app: "design" for app in apps}, ROWS[1:], LEGEND,
+                  "Each design on each device family, open tools, the family's own units")
+
+
+def _unit(rows: pd.DataFrame, tool: str, resource: str) -> str:
+    """The unit most of the tool's top-level rows of a class count in (a family the part table has no units for)."""
+    top = rows[(rows["tool"] == tool) & (rows["resource"] == resource) & rows["parent"].isna()]["unit"].dropna()
+    return str(top.mode().iloc[0]) if len(top) else ""
 
 
 def _block_ram(family: Family) -> Selector:
@@ -130,18 +190,15 @@ def _fmax(family: Family, rows: pd.DataFrame) -> str | None:
     return f"{round(float(slowest['fmax_mhz']), 1)} MHz ({slowest['clock']}{asked})"
 
 
-ROWS = ("frame", "logic", "flip-flops", "block RAM", "block RAM bits", "DSP", "IO", "Fmax")
-
-
-def long_table(results: pd.DataFrame, builds: pd.DataFrame | None = None) -> pd.DataFrame:
+def long_table(results: pd.DataFrame, builds: pd.DataFrame | None = None, layout: Layout = OWN) -> pd.DataFrame:
     """One row per family x app x resource: the count (used, percent of the rated part) or its text (DSP,
     Fmax), or why it is empty."""
     # why a build of the run has no results, by design and target: a target is built by one toolchain
     reason_of = {(design, target): why for (design, target, _), why in build_reasons(builds).items()}
-    targets = {(entry.design, entry.target) for entry in matrix()}
+    targets = {(entry.design, entry.target) for entry in matrix()} if "frame" in layout.rows else set()
     rows = []
-    for family in FAMILIES:
-        for app in APPS:
+    for family in layout.families:
+        for app in layout.apps:
             built = results[(results["design"] == app) & (results["target"] == family.target)] if family.target \
                 else results.iloc[0:0]
             missing = None
@@ -152,7 +209,8 @@ def long_table(results: pd.DataFrame, builds: pd.DataFrame | None = None) -> pd.
             values = {"logic": None if built.empty else _logic(family)(built),
                       "flip-flops": None if built.empty else _flip_flops(family)(built),
                       "block RAM": blocks,
-                      "block RAM bits": (blocks[0] * family.block_bits, blocks[1]) if blocks else None,
+                      "block RAM bits": (blocks[0] * family.block_bits, blocks[1]) if blocks and family.block_bits
+                      else None,
                       "IO": None if built.empty else _io(family)(built)}
             texts = {"frame": None if built.empty else frame_size(app, family.target, targets),
                      "DSP": None if built.empty else _dsp(family, built),
@@ -160,7 +218,7 @@ def long_table(results: pd.DataFrame, builds: pd.DataFrame | None = None) -> pd.
             units = {"frame": "pixels", "logic": family.logic, "flip-flops": "FF", "block RAM": family.block,
                      "block RAM bits": f"bits of the {family.block}s", "DSP": "cells", "IO": "pins",
                      "Fmax": "MHz, slowest clock"}
-            for resource in ROWS:
+            for resource in layout.rows:
                 value, text = values.get(resource), texts.get(resource)
                 why = missing or (None if value or text else
                                   "synthesis only: no timing" if resource == "Fmax" and family.tool == "yosys"
@@ -187,7 +245,7 @@ class _Spec:  # what the templates read of a table
     title: str
 
 
-def render(table: pd.DataFrame, fmt: str, builds: pd.DataFrame | None = None) -> str:
+def render(table: pd.DataFrame, fmt: str, builds: pd.DataFrame | None = None, layout: Layout = OWN) -> str:
     marks: dict[str, str] = {}
 
     def cell(row: pd.Series) -> str:
@@ -203,31 +261,29 @@ def render(table: pd.DataFrame, fmt: str, builds: pd.DataFrame | None = None) ->
 
     blocks = []
     first = {key: group.iloc[0] for key, group in table.groupby(["family", "resource", "app"], sort=False)}
-    for family in FAMILIES:
-        body = [(escape(f"{resource} ({first[(family.name, resource, APPS[0])]['unit']})", fmt), "",
-                 [cell(first[(family.name, resource, app)]) for app in APPS])
-                for resource in ROWS]
+    for family in layout.families:
+        body = [(escape(f"{resource} ({first[(family.name, resource, layout.apps[0])]['unit']})", fmt), "",
+                 [cell(first[(family.name, resource, app)]) for app in layout.apps])
+                for resource in layout.rows]
         blocks.append((escape(family.name, fmt), escape(family.board, fmt), body))
-    columns = [(app, HEADINGS.get(app, "Self-balancing"), "") for app in APPS]
+    columns = [(app, layout.headings[app], "") for app in layout.apps]
     notes = [f"({letter}) {reason}" for reason, letter in marks.items()] + _did_not_fit(builds)
-    legend = ("Counts are what the tools placed (nextpnr), or for an estimate what yosys mapped; percentages are "
-              "of the part's rated capacity (bench/robobench/taxonomy.py). Block RAM bits are the capacity of the "
-              "blocks used, not the bits stored. Each family's board and frame size differ (the headless boards "
-              "keep no frame buffer): compare a family's rows with each other, and across families only with its "
-              "board's note in mind.")
     return TEMPLATES.get_template(f"table.{fmt}.j2").render(
-        spec=_Spec(NUMBER, TITLE), columns=columns, blocks=blocks, notes=[escape(n, fmt) for n in notes],
-        legend=escape(legend, fmt), multi_board=True,
+        spec=_Spec(NUMBER, layout.title), columns=columns, blocks=blocks, notes=[escape(n, fmt) for n in notes],
+        legend=escape(layout.legend, fmt), multi_board=True,
         # four apps, and texts (DSP cells, Fmax) that wrap: narrow paragraph columns fit a plain article's page
         tex_columns=">{\\raggedright}p{2.0cm}@{}p{0pt}", tex_cell=">{\\raggedleft\\arraybackslash}p{2.2cm}")
 
 
-def write_family_table(results: pd.DataFrame, directory: Path, builds: pd.DataFrame | None = None) -> list[Path]:
-    table = long_table(results, builds)
+def write_family_table(results: pd.DataFrame, directory: Path, builds: pd.DataFrame | None = None,
+                       layout: Layout = OWN) -> list[Path]:
+    if not layout.families:
+        return []
+    table = long_table(results, builds, layout)
     written = []
     for fmt in FORMATS:
         path = directory / f"table{NUMBER}.{fmt}"
-        write_atomically(path, render(table, fmt, builds))
+        write_atomically(path, render(table, fmt, builds, layout))
         written.append(path)
     path = directory / f"table{NUMBER}.csv"
     write_atomically(path, table.to_csv(index=False, lineterminator="\n"))

@@ -28,8 +28,14 @@ from robobench.taxonomy import ECP5_PACKAGES, family_of
 OPEN_TOOLCHAIN = "yosys+nextpnr"
 Options = Mapping[str, object]
 
-ECP5_SIZES = {"--12k": "12", "--25k": "25", "--45k": "45", "--85k": "85"}
-ICE40_DEVICES = ("--lp384", "--lp1k", "--lp4k", "--lp8k", "--hx1k", "--hx4k", "--hx8k", "--up5k", "--u4k")
+# nextpnr-ecp5's device options: the LFE5U sizes, and the LFE5UM (SERDES) and LFE5UM5G (5G SERDES) ones
+ECP5_SIZES = {f"--{variant}{size}k": (die, size) for variant, die in (("", "LFE5U"), ("um-", "LFE5UM"),
+                                                                     ("um5g-", "LFE5UM5G"))
+              for size in ("12", "25", "45", "85") if not (variant and size == "12")}
+# nextpnr-ice40's devices and the package each gets without --package (nextpnr 0.11 says which, deprecated)
+ICE40_DEFAULT_PACKAGE = {"--lp384": "qn32", "--lp1k": "tq144", "--lp4k": "tq144", "--lp8k": "ct256", "--hx1k": "tq144",
+                         "--hx4k": "tq144", "--hx8k": "ct256", "--up5k": "sg48", "--u4k": "sg48"}
+ICE40_DEVICES = tuple(ICE40_DEFAULT_PACKAGE)
 ARCH_FAMILY = {"ecp5": "ECP5", "ice40": "iCE40"}  # synthesis-only targets name no part, only yosys' arch
 
 
@@ -42,26 +48,29 @@ def _option_value(words: Sequence[str], name: str) -> str | None:
 
 
 def ecp5_part(options: Options) -> str:
-    """``LFE5U-85F-6BG381C`` from nextpnr-ecp5's size, package and speed options."""
+    """``LFE5U-85F-6BG381C`` from nextpnr-ecp5's size, package and speed options (nextpnr's default speed: 6, the
+    5G parts' only one: 8)."""
     words = _nextpnr_options(options)
     sizes = [ECP5_SIZES[o] for o in words if o in ECP5_SIZES]
     package = _option_value(words, "--package")
-    speed = _option_value(words, "--speed") or "6"
     if len(sizes) != 1 or package not in ECP5_PACKAGES:
-        raise RobobenchError(f"trellis nextpnr_options {words}: expected one of {sorted(ECP5_SIZES)} and "
-                             f"--package one of {sorted(ECP5_PACKAGES)}")
-    return f"LFE5U-{sizes[0]}F-{speed}{ECP5_PACKAGES[package]}C"
+        raise RobobenchError(f"trellis nextpnr_options {words}: expected one of {', '.join(ECP5_SIZES)} and "
+                             f"--package one of {', '.join(sorted(ECP5_PACKAGES))}")
+    (die, size), = sizes
+    speed = _option_value(words, "--speed") or ("8" if die == "LFE5UM5G" else "6")
+    return f"{die}-{size}F-{speed}{ECP5_PACKAGES[package]}C"
 
 
 def ice40_part(options: Options) -> str:
-    """``iCE40HX4K-TQ144`` from nextpnr-ice40's device and package options."""
+    """``iCE40HX4K-TQ144`` from nextpnr-ice40's device and package options (``--hx8k --package tq144:4k`` is the
+    HX4K, the 8K die bonded to 4K, as ``--hx4k --package tq144``)."""
     words = _nextpnr_options(options)
     devices = [o for o in words if o in ICE40_DEVICES]
-    package = _option_value(words, "--package")
-    if len(devices) != 1 or package is None:
-        raise RobobenchError(f"icestorm nextpnr_options {words}: expected one of {list(ICE40_DEVICES)} and "
-                             f"--package")
-    return f"iCE40{devices[0][2:].upper()}-{package.upper()}"
+    if len(devices) != 1:
+        raise RobobenchError(f"icestorm nextpnr_options {words}: expected one of {', '.join(ICE40_DEVICES)}")
+    package, _, bonding = (_option_value(words, "--package") or ICE40_DEFAULT_PACKAGE[devices[0]]).partition(":")
+    device = "HX4K" if bonding == "4k" else devices[0][2:].upper()  # the HX4K is the 8K die, bonded to 4K
+    return f"iCE40{device}-{package.upper()}"
 
 
 def gowin_part(options: Options) -> str:

@@ -28,6 +28,7 @@ class MatrixEntry:
     description: str
     part: str | None = None
     family: str | None = None
+    problem: str | None = None  # why robobench cannot build it as the target is written (its part unreadable)
 
     @property
     def design(self) -> str:
@@ -64,9 +65,12 @@ def _entries(_session) -> tuple[MatrixEntry, ...]:
             flow = flows.flow_of(target_flow(core, target), options)
             if flow is None:
                 continue  # lint, sim: not builds robobench measures
-            part = flow.part(options)
+            try:
+                part, problem = flow.part(options), None
+            except RobobenchError as error:  # a run lists it as skipped, with this reason, and builds the rest
+                part, problem = None, str(error)
             entries.append(MatrixEntry(core.name, target, flow.name, data.description or "", part,
-                                       flows.family_of_build(part, options)))
+                                       flows.family_of_build(part, options), problem))
     return tuple(entries)
 
 

@@ -5,3 +5,4 @@ write them (pandas, jinja2), so that the command line knows its defaults without
 RESULTS_NAME, BUILDS_NAME = "results.csv", "builds.csv"
 STORE_NAME = "store.csv"
 REPORT_NAME = "report.html"
+PAPER_TABLES = "paper/resource_tables.csv"  # the published tables, in the reports directory of the paper's project

@@ -17,11 +17,12 @@ from pathlib import Path
 
 import pandas as pd
 
+from robobench.names import PAPER_TABLES
 from robobench.project import current
 from robobench.schema import PAPER, blank, read_table
 from robobench.taxonomy import DIES, PACKAGE_IO, device_key, rated_capacity
 
-PUBLISHED = Path("paper") / "resource_tables.csv"  # in the project's own reports directory
+PUBLISHED = Path(PAPER_TABLES)  # in the project's own reports directory
 APPS = ("follower_1cam", "follower_2cam", "tracker_3cam")  # the paper's three camera robots
 # The apps' ULX3S open-flow build with the screen the published and the Diamond builds have (a VGA port): every
 # comparison reads it. The default ulx3s target sends the screen as DVI instead, which adds the link's logic and

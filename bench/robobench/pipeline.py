@@ -96,9 +96,9 @@ def _run(entries: list[MatrixEntry], project: Project, store: Path, jobs: int, u
          columns: Mapping | None, results_only: bool) -> Run:
     env = tool_environment()
     existing = existing_results(project.reports)  # read again under the lock: another run may have replaced it
-    runnable = [e for e in entries if not e.program or shutil.which(e.program)]
-    skipped = [Skipped(e.design, e.target, e.flow, f"{e.program} not on PATH (run on a licensed machine, or "
-                                                     f"`robobench import` its reports)")
+    runnable = [e for e in entries if not e.problem and (not e.program or shutil.which(e.program))]
+    skipped = [Skipped(e.design, e.target, e.flow, e.problem or f"{e.program} not on PATH (run on a licensed "
+                                                                f"machine, or `robobench import` its reports)")
                for e in entries if e not in runnable]
     for entry in skipped:
         print(skipped_line(entry, as_json))

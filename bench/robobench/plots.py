@@ -137,15 +137,18 @@ def fig9(results: pd.DataFrame, directory: Path, toolchains: tuple[str, ...] = D
 FAMILY_CLASSES = ("logic", "flip-flops", "block RAM", "IO")
 
 
-def families(results: pd.DataFrame, directory: Path) -> list[Path]:
+def families(results: pd.DataFrame, directory: Path, layout: family_table.Layout = family_table.OWN) -> list[Path]:
     """Table 5 as bars: per app, each family's percent of its part's rated capacity per resource class, the
     families side by side (those with a build of the app); a class a part does not rate is left out."""
-    table = family_table.long_table(results)
+    if not layout.apps:
+        return []
+    table = family_table.long_table(results, layout=layout)
     rated = table[table["resource"].isin(FAMILY_CLASSES) & table["percent"].notna()]
-    figure, axes = subplots(1, len(family_table.APPS), figsize=(4.4 * len(family_table.APPS), 4.2), sharey=True)
-    names = [f.name for f in family_table.FAMILIES if f.name in set(rated["family"])]
+    figure, axes = subplots(1, len(layout.apps), figsize=(4.4 * len(layout.apps), 4.2), sharey=True, squeeze=False)
+    axes = axes[0]
+    names = [f.name for f in layout.families if f.name in set(rated["family"])]
     width = 0.8 / max(1, len(names))
-    for axis, app in zip(axes, family_table.APPS, strict=True):
+    for axis, app in zip(axes, layout.apps, strict=True):
         for k, name in enumerate(names):
             mine = rated[(rated["app"] == app) & (rated["family"] == name)].set_index("resource")["percent"]
             heights = [float(mine.get(c, 0.0)) for c in FAMILY_CLASSES]
@@ -166,10 +169,12 @@ def families(results: pd.DataFrame, directory: Path) -> list[Path]:
 MET, MISSED = "#4c9a2a", "#c0392b"  # a clock at or above its goal, one below it
 
 
-def fmax(results: pd.DataFrame, directory: Path) -> list[Path]:
-    """A small multiple per device family: each app and target's clocks as bars, green at or above the goal (a
-    black tick, FMAX_MARGIN x the clock's constraint), red below it."""
-    clocks = results[(results["resource"] == "fmax_mhz") & results["design"].isin([*APPS, "self_balancing"])]
+def fmax(results: pd.DataFrame, directory: Path,
+         designs: tuple[str, ...] | None = (*APPS, "self_balancing")) -> list[Path]:
+    """A small multiple per device family: each app and target's clocks as bars (of ``designs``; None: every
+    design), green at or above the goal (a black tick, FMAX_MARGIN x the clock's constraint), red below it."""
+    clocks = results[(results["resource"] == "fmax_mhz")
+                     & (results["design"].isin(designs) if designs is not None else True)]
     # in a fixed order: the table's rows come in the order the builds finished, which a fresh run changes
     clocks = clocks.sort_values(["family", "design", "target", "clock"], key=lambda column: column.astype(str))
     family_of = clocks["family"].fillna("unknown family").astype(str)
@@ -257,12 +262,18 @@ def _unless_drawn(directory: Path, name: str, data: str, options: str,
 
 
 def write_plots(results: pd.DataFrame, store: pd.DataFrame, directory: Path,
-                compare: tuple[str, ...] = DEFAULT_COMPARE) -> list[Path]:
+                compare: tuple[str, ...] = DEFAULT_COMPARE, own: bool = True) -> list[Path]:
+    """Every plot of the project's results; ``own``: the project declares the paper's designs (Fig. 9's
+    comparison with the published tables is drawn only then, and Table 5 and Fmax are of its apps)."""
     # These three draw no run's date, commit or host: a rerun that measured the same draws nothing new.
     drawn = to_csv(results.drop(columns=["run_date", "git_commit", "host"], errors="ignore"))
     points = trend_points(store)
-    return [*_unless_drawn(directory, "fig9_resources", drawn, " ".join(compare),
-                           lambda: fig9(results, directory, compare)),
-            *_unless_drawn(directory, "families", drawn, "", lambda: families(results, directory)),
-            *_unless_drawn(directory, "fmax", drawn, "", lambda: fmax(results, directory)),
+    layout = family_table.OWN if own else family_table.derived(results)  # the designs with numbers to draw
+    paper = [*_unless_drawn(directory, "fig9_resources", drawn, " ".join(compare),
+                            lambda: fig9(results, directory, compare))] if own else []
+    return [*paper,
+            *_unless_drawn(directory, "families", drawn, "" if own else "derived",
+                           lambda: families(results, directory, layout)),
+            *_unless_drawn(directory, "fmax", drawn, "" if own else "every design",
+                           lambda: fmax(results, directory, None if not own else (*APPS, "self_balancing"))),
             *_unless_drawn(directory, "trends", to_csv(points), "", lambda: trends(points, directory))]

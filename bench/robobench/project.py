@@ -11,7 +11,7 @@ from dataclasses import dataclass, replace
 from pathlib import Path
 
 from robobench.errors import RobobenchError
-from robobench.names import RESULTS_NAME, STORE_NAME
+from robobench.names import PAPER_TABLES, RESULTS_NAME, STORE_NAME
 
 CONF_NAME = "fusesoc.conf"
 REPORTS_NAME, BUILD_NAME, BASELINE_NAME = "reports", "build", "baseline"
@@ -30,6 +30,13 @@ class Project:
     def __post_init__(self) -> None:
         object.__setattr__(self, "root", self.root.resolve())
         object.__setattr__(self, "reports", (self.reports or self.root / REPORTS_NAME).resolve())
+
+    @property
+    def declares_paper(self) -> bool:
+        """Whether the project holds the paper's published tables (its reports/paper/resource_tables.csv): then
+        its outputs compare its apps with them (Tables 1 to 4, the goals, Fig. 9); any other FuseSoC project gets
+        its own results, Table 5 of what it built, the plots and the page."""
+        return (self.own_reports / PAPER_TABLES).is_file()
 
     @property
     def conf(self) -> Path | None:

@@ -1,10 +1,10 @@
 # SPDX-License-Identifier: MIT
 """The regression gate: a run's results against the committed baseline (reports/baseline/results.csv), per the
-rules of reports/baseline/rules.toml. Counts and Fmax compare exactly (the tools are pinned, their results
-deterministic); run time and memory, which follow the machine's load, are reported and never fail. A metric
-whose tool version differs from the baseline's is reported as incomparable instead of compared. Only the
-builds of the run count (its build list, reports/builds.csv): rows the results table kept from earlier runs
-are "not rebuilt", not compared. A gate that compared nothing fails, unless rules.toml says
+rules of the baseline's rules.toml (robobench's own rules.toml where it has none). Counts and Fmax compare exactly
+(the tools are pinned, their results deterministic); run time and memory, which follow the machine's load, are
+reported and never fail. A metric whose tool version differs from the baseline's is reported as incomparable
+instead of compared. Only the builds of the run count (its build list, reports/builds.csv): rows the results table
+kept from earlier runs are "not rebuilt", not compared. A gate that compared nothing fails, unless rules.toml says
 ``[gate] allow_nothing_compared = true``."""
 
 from __future__ import annotations
@@ -205,6 +205,13 @@ class Verdict:
 
 
 BASELINE_NAME, RULES_NAME = "results.csv", "rules.toml"
+DEFAULT_RULES = Path(__file__).with_name(RULES_NAME)  # where a baseline directory has none of its own
+
+
+def rules_of(baseline: Path) -> Path:
+    """The rules a baseline directory is gated by: its own rules.toml, else robobench's default."""
+    own = baseline / RULES_NAME
+    return own if own.is_file() else DEFAULT_RULES
 
 
 def evaluate(current: pd.DataFrame, baseline: Path, ran: pd.DataFrame | None = None,
@@ -214,7 +221,7 @@ def evaluate(current: pd.DataFrame, baseline: Path, ran: pd.DataFrame | None = N
     table = baseline / BASELINE_NAME
     if not table.is_file():
         raise RobobenchError(f"{table}: no baseline; accept a run with `robobench regress --update-baseline`")
-    rules = load_rules(baseline / RULES_NAME)
+    rules = load_rules(rules_of(baseline))
     return Verdict(compare(current, read_table(table, RESULTS), rules, ran), rules, baseline, name or str(table))
 
 
@@ -231,7 +238,7 @@ def accept(current: pd.DataFrame, baseline: Path, destination: Path | None = Non
     # baseline keeps as they were (adding them again would count each of those metrics twice).
     rows = current[key_strings(current).isin(set(key_strings(ran)))]
     accepted = update(base, rows, ran)
-    if destination != baseline and (baseline / RULES_NAME).is_file() and not (destination / RULES_NAME).is_file():
-        write_atomically(destination / RULES_NAME, (baseline / RULES_NAME).read_text())
+    if destination != baseline and not (destination / RULES_NAME).is_file():
+        write_atomically(destination / RULES_NAME, rules_of(baseline).read_text())
     write_atomically(destination / BASELINE_NAME, to_csv(accepted))
     return destination / BASELINE_NAME, accepted

@@ -43,21 +43,24 @@ def _gate_html(results: pd.DataFrame, baseline: Path, builds: pd.DataFrame | Non
 
 
 def write_report(results: pd.DataFrame, tables: list[str], plots: list[Path], baseline: Path, path: Path,
-                 builds: pd.DataFrame | None = None, closed_loop: Path | None = None) -> Path:
+                 builds: pd.DataFrame | None = None, closed_loop: Path | None = None, goals: bool = True) -> Path:
     """The page, in the order a reader asks: the gate's verdict and what changed, the goals as counts with the
     misses listed, the paper's tables (as rendered to HTML), the plots (SVG files), what ``closed_loop`` holds of
-    `robobench sim` (its plots inline, its animations as data URIs); then the detail: every goal, the last run."""
+    `robobench sim` (its plots inline, its animations as data URIs); then the detail: every goal, the last run.
+    ``goals``: the project declares the paper's designs (this library); another project's page has its own name,
+    its tables and plots, no paper and no goals."""
     svgs = [(PLOT_TITLES.get(p.stem, p.stem), _inline_svg(p)) for p in sorted(plots)]
     loop_svgs, loop_gifs = [], []
     if closed_loop is not None and closed_loop.is_dir():
         loop_svgs = [(p.stem.replace("_", " "), _inline_svg(p)) for p in sorted(closed_loop.glob("*.svg"))]
         loop_gifs = [(p.stem.replace("_", " "), base64.b64encode(p.read_bytes()).decode("ascii"))
                      for p in sorted(closed_loop.glob("*.gif"))]
-    every_goal = goal_table(results)
+    every_goal = goal_table(results) if goals else pd.DataFrame(columns=["verdict"])
     missed = every_goal[every_goal["verdict"].astype(str) != "met"]
     counts = f"{len(every_goal) - len(missed)} of {len(every_goal)} goals met, {len(missed)} missed" + \
         (" (listed here; every goal is at the end of the page)" if len(missed) else "")
     page = TEMPLATES.get_template("report.html.j2").render(
+        name="fpga-robotics" if goals else current().root.name, paper=goals,
         provenance=provenance_line(results), summary=build_summary(builds), gate=_gate_html(results, baseline, builds),
         goal_counts=counts, missed_goals=_html_table(missed, marked="verdict") if len(missed) else "",
         goals=_html_table(every_goal, marked="verdict"), tables=tables, plots=svgs, loop_plots=loop_svgs,

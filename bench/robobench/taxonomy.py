@@ -556,6 +556,17 @@ PACKAGE_IO: dict[tuple[str, str], tuple[str, int]] = {
     ("10CL080", "F484"): ("pin", 289),
 }
 
+# The bits one block of each block-RAM unit holds, parity included (the families' data sheets: an ECP5 DP16KD,
+# a Nexus EBR, a GOWIN BSRAM and a 7-series RAMB18 are 18 Kbit; a RAMB36 tile 36; GateMate's halves 20).
+BLOCK_BITS: dict[str, int] = {"DP16KD": 18432, "EBR18K": 18432, "EBR9K": 9216, "EBR": 18432, "RAM4K": 4096,
+                              "BSRAM": 18432, "RAM_HALF": 20480, "RAM40K": 40960, "RAMB18": 18432, "RAMB36": 36864,
+                              "RAMB36 tile": 36864, "M9K": 9216, "M10K": 10240, "M20K": 20480}
+# Each open-flow family's own units, as nextpnr places them: its logic cell and its block RAM.
+FAMILY_UNITS: dict[str, dict[str, str]] = {
+    "ECP5": {"logic": "LUT4", "bram": "DP16KD"}, "iCE40": {"logic": "LC", "bram": "RAM4K"},
+    "Gowin": {"logic": "LUT4", "bram": "BSRAM"}, "Nexus": {"logic": "LUT4", "bram": "EBR"},
+    "GateMate": {"logic": "CPE_LT", "bram": "RAM_HALF"}}
+
 FAMILY_OF_DIE = [
     (re.compile(r"^LFE5U"), "ECP5"),
     (re.compile(r"^iCE40"), "iCE40"),

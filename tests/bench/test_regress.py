@@ -25,7 +25,7 @@ from robobench.schema import RESULTS, read_table, to_csv
 
 BASELINE_DIR = REPOSITORY / "reports" / "baseline"
 BASELINE = read_table(BASELINE_DIR / "results.csv", RESULTS)
-RULES = regress.load_rules(BASELINE_DIR / "rules.toml")
+RULES = regress.load_rules(regress.DEFAULT_RULES)
 DIAMOND = pd.concat([records_table(parse_file(FIXTURES / "diamond" / f"diamond3.13_lfe5u85f_sdr_hls_top_impl.{suffix}"),
                           "follower_1cam", "ulx3s_diamond", "diamond", provenance()) for suffix in ("mrp", "twr")],
                     ignore_index=True)
@@ -54,7 +54,7 @@ RUNS: dict[str, tuple[Callable[[pd.DataFrame], pd.DataFrame], dict[str, tuple[st
     "vendor import only": (lambda t: t[t["toolchain"] == "diamond"],
                            {"bram": ("follower_1cam", "diamond", "Number of block RAMs"),
                             "logic": ("follower_1cam", "diamond", "Number of SLICEs"),
-                            "fmax": ("follower_1cam", "diamond", 'FREQUENCY PORT "clk25_0__io"')}),
+                            "fmax": ("follower_1cam", "diamond", 'FREQUENCY NET "clk"')}),
 }
 CHANGES = {"bram": ("used", lambda v: v + 1), "logic": ("used", lambda v: (v * 1.01).round()),
            "fmax": ("fmax_mhz", lambda v: v * 0.9)}
@@ -81,7 +81,7 @@ def gate(tmp_path: Path) -> Callable[..., tuple[int, str]]:
     """Write a run's results.csv and a baseline (the committed one, plus the Diamond import), run the gate."""
     baseline = tmp_path / "baseline"
     baseline.mkdir()
-    (baseline / "rules.toml").write_text((BASELINE_DIR / "rules.toml").read_text())
+    (baseline / "rules.toml").write_text((regress.DEFAULT_RULES).read_text())
     (baseline / "results.csv").write_text(to_csv(pd.concat([BASELINE, DIAMOND], ignore_index=True)))
 
     def run(results: pd.DataFrame, rules: str | None = None) -> tuple[int, str]:
@@ -183,7 +183,7 @@ def test_a_gate_that_compares_nothing_fails_unless_a_rule_allows_it(gate) -> Non
     others = len(regress.compare(BASELINE, BASELINE, RULES)) + len(DIAMOND) - len(run)  # every other build's
     assert f"**nothing compared: {len(run)} metrics incomparable because the tool versions differ (yosys  -> 0.71, " \
            f"yosys 0.70 -> 0.71); {others} metrics of builds this run did not run**" in report
-    rules = (BASELINE_DIR / "rules.toml").read_text() + "\n[gate]\nallow_nothing_compared = true\n"
+    rules = (regress.DEFAULT_RULES).read_text() + "\n[gate]\nallow_nothing_compared = true\n"
     status, report = gate(run, rules)
     assert status == 0 and "(allowed by [gate] allow_nothing_compared)" in report
 
