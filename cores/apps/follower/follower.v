@@ -16,13 +16,14 @@
 // debounces. LEDs: 2:0 the front proximity, 3 an object is seen, 4 the cameras are configured, 7:5 the front
 // color. The GoPiGo3's eyes show the front color too (set_led on both eyes).
 //
-// Parameters: CLK_IN_HZ (board clock), CLK_HZ (system clock made from it), SRC_WIDTH, SRC_HEIGHT, SCALE,
-// FORMAT (camera_line), FRONT_COLOR, REAR_COLOR, K_MAGN, K_STEER, LIMIT, HOLD_FRAMES (motor_ctrl), K_PAN,
-// SERVO_DIRECTION, SEARCH_US (servo_pan), SCK_HZ (gopigo3_spi), DISPLAY (0: no screen), BPC, ZOOM_SHIFT (vga),
-// BUTTONS (width of btn), COLOR_BUTTON, VIEW_BUTTON, BUTTON_HZ, POWERUP_CYCLES (before the camera is configured),
-// PROCESSED_FRAME (1: the paper's architecture, a second, processed frame buffer per camera that the filtered view
-// shows; 0, the library's own: the filtered view is computed at read-out from the one buffer), PIXELS_PER_WORD
-// (frame_buffer's packing: by default 1 with the paper's architecture, as the published designs, else 3).
+// Parameters: FRONT (1 or 2), REAR (0 or 1), CLK_IN_HZ (board clock), CLK_HZ (system clock made from it),
+// SRC_WIDTH, SRC_HEIGHT, SCALE, FORMAT (camera_line), FRONT_COLOR, REAR_COLOR ({r, g, b} masks, not 0), K_MAGN,
+// K_STEER, LIMIT, HOLD_FRAMES (motor_ctrl), K_PAN, SERVO_DIRECTION, SEARCH_US (servo_pan), SCK_HZ (gopigo3_spi),
+// DISPLAY (0: no screen, 1), BPC, ZOOM_SHIFT (vga), BUTTONS (width of btn), COLOR_BUTTON, VIEW_BUTTON (two
+// different buttons of btn), BUTTON_HZ, POWERUP_CYCLES (before the camera is configured), PROCESSED_FRAME (1: the
+// paper's architecture, a second, processed frame buffer per camera that the filtered view shows; 0, the
+// library's own: the filtered view is computed at read-out from the one buffer), PIXELS_PER_WORD (frame_buffer's
+// packing: by default 1 with the paper's architecture, as the published designs, else 3).
 //
 // The screen: on the vga_* pins (a VGA PMOD) by default; with the define FOLLOWER_DVI (the fusesoc parameter of
 // that name) on gpdi_dp[3:0] instead, as DVI for the board's HDMI connector: the same picture at 8 bits a channel
@@ -92,6 +93,28 @@ module follower #(
     localparam integer AW     = `FRAME_ADDRESS_BITS(WIDTH * HEIGHT, PIXELS_PER_WORD);
     localparam integer CW     = $clog2(WIDTH * HEIGHT + 1);
     localparam integer BW     = $clog2(((WIDTH + 7) / 8) * HEIGHT + 1);
+
+    generate
+        if (FRONT != 1 && FRONT != 2) begin : front_out_of_range
+            $error("follower: FRONT is 1 or 2 (fixed front cameras)");
+        end
+        if (REAR != 0 && REAR != 1) begin : rear_out_of_range
+            $error("follower: REAR is 0 or 1 (a rear camera on the pan servo)");
+        end
+        if (FRONT_COLOR == 3'b000 || REAR_COLOR == 3'b000) begin : color_selects_nothing
+            $error("follower: FRONT_COLOR and REAR_COLOR select at least one channel ({r, g, b})");
+        end
+        if (DISPLAY != 0 && DISPLAY != 1) begin : display_not_a_flag
+            $error("follower: DISPLAY is 0 or 1");
+        end
+        if (PROCESSED_FRAME != 0 && PROCESSED_FRAME != 1) begin : processed_frame_not_a_flag
+            $error("follower: PROCESSED_FRAME is 0 or 1");
+        end
+        if (COLOR_BUTTON < 0 || COLOR_BUTTON >= BUTTONS || VIEW_BUTTON < 0 || VIEW_BUTTON >= BUTTONS ||
+            COLOR_BUTTON == VIEW_BUTTON) begin : buttons_out_of_range
+            $error("follower: COLOR_BUTTON and VIEW_BUTTON are two different buttons of 0 .. BUTTONS-1");
+        end
+    endgenerate
 
     // Clocks and resets: the system domain waits for the PLL; each camera domain gets a synchronized copy.
     wire sys_clk, cam_clk, locked;

@@ -9,10 +9,12 @@
 // reversing at each limit, until the object is seen again.
 //
 // Parameters
-//   CENTER_US, RANGE_US  pulse width of the centre and of +-90 degrees around it, in microseconds.
+//   CENTER_US, RANGE_US  pulse width of the centre and of +-90 degrees around it, in microseconds: RANGE_US 1 ..
+//                        CENTER_US - 1 (a pulse never shorter than 1 us), CENTER_US + RANGE_US at most 65535.
 //   K_PAN                microseconds per frame per unit of c.
 //   DIRECTION            +1 when a larger pulse turns the camera toward the right of its image, else -1.
-//   SEARCH_US            search sweep per frame while the object is lost; 0 holds still.
+//   SEARCH_US            search sweep per frame while the object is lost; 0 holds still. K_PAN and SEARCH_US are
+//                        0 .. RANGE_US.
 // Output: servo_us, the pulse width for the GoPiGo3's SET_SERVO; servo_valid pulses on the 2nd clock edge
 // after the one that samples result_valid. Reset (synchronous): centred, sweep toward the right.
 `default_nettype none
@@ -38,6 +40,18 @@ module servo_pan #(
     localparam signed [PW-1:0] GAIN   = GAIN_US[PW-1:0];
     localparam signed [PW-1:0] SEARCH = SEARCH_US[PW-1:0];
     localparam [15:0] CENTER = CENTER_US[15:0];
+
+    generate
+        if (RANGE_US < 1 || RANGE_US >= CENTER_US || CENTER_US + RANGE_US > 65535) begin : range_out_of_range
+            $error("servo_pan: RANGE_US must be 1 .. CENTER_US - 1, and CENTER_US + RANGE_US at most 65535");
+        end
+        if (DIRECTION != 1 && DIRECTION != -1) begin : direction_not_a_sign
+            $error("servo_pan: DIRECTION is 1 or -1");
+        end
+        if (K_PAN < 0 || K_PAN > RANGE_US || SEARCH_US < 0 || SEARCH_US > RANGE_US) begin : step_out_of_range
+            $error("servo_pan: K_PAN and SEARCH_US must be 0 .. RANGE_US");
+        end
+    endgenerate
 
     wire signed [4:0] offset;
     centroid_offset to_offset (.centroid(centroid), .offset(offset));

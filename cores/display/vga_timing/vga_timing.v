@@ -9,7 +9,8 @@
 //   active       high on visible pixels.
 //   frame_start  one pulse with the first visible pixel of a frame (x = 0, y = 0).
 //
-// Parameters: H_ACTIVE, H_FRONT, H_SYNC, H_BACK, V_ACTIVE, V_FRONT, V_SYNC, V_BACK, SYNC_LEVEL.
+// Parameters: H_ACTIVE, H_FRONT, H_SYNC, H_BACK, V_ACTIVE, V_FRONT, V_SYNC, V_BACK (each at least 1), SYNC_LEVEL
+// (0 or 1).
 // Reset (synchronous): the counters restart at the first visible pixel, which follows one clock after
 // reset is released; syncs inactive.
 `default_nettype none
@@ -38,6 +39,18 @@ module vga_timing #(
     output reg           vsync,
     output reg           frame_start
 );
+
+    generate
+        if (SYNC_LEVEL != 0 && SYNC_LEVEL != 1) begin : sync_level_not_a_level
+            $error("vga_timing: SYNC_LEVEL is 0 or 1");
+        end
+        if (H_ACTIVE < 1 || H_FRONT < 1 || H_SYNC < 1 || H_BACK < 1) begin : h_interval_empty
+            $error("vga_timing: H_ACTIVE, H_FRONT, H_SYNC and H_BACK must each be at least 1");
+        end
+        if (V_ACTIVE < 1 || V_FRONT < 1 || V_SYNC < 1 || V_BACK < 1) begin : v_interval_empty
+            $error("vga_timing: V_ACTIVE, V_FRONT, V_SYNC and V_BACK must each be at least 1");
+        end
+    endgenerate
 
     localparam integer H_LAST_I = H_TOTAL - 1, V_LAST_I = V_TOTAL - 1;
     localparam integer HS_BEGIN_I = H_ACTIVE + H_FRONT, HS_END_I = HS_BEGIN_I + H_SYNC;

@@ -12,7 +12,7 @@
 // waits for a silence, so it never starts in the middle of a sample.
 //
 // Parameters: CLK_HZ, BAUD (uart_rx), GAP_BYTES (silence that starts a sample, in 10-bit byte times;
-// keep it under the sample period and over the spacing of the two bytes of a sample).
+// keep it under the sample period and over the spacing of the two bytes of a sample; at least 1).
 // Outputs: angle_valid pulses for one cycle with angle_int and angle_dec, which then hold.
 // Reset (synchronous): nothing held, outputs zero.
 `default_nettype none
@@ -33,6 +33,12 @@ module angle_rx #(
 
     localparam integer GAP = GAP_BYTES * 10 * (CLK_HZ / BAUD);
     localparam integer QW  = $clog2(GAP + 1);
+
+    generate
+        if (GAP_BYTES < 1) begin : gap_out_of_range
+            $error("angle_rx: GAP_BYTES must be at least 1");
+        end
+    endgenerate
 
     wire [7:0] byte_data;
     wire       byte_valid, byte_error;

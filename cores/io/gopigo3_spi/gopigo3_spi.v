@@ -20,7 +20,8 @@
 // most SCK_HZ; GUARD_US microseconds separate cs_n falling from the first SCK edge, the last SCK edge from cs_n
 // rising, and one message from the next. All three outputs are registered. MISO is not read.
 //
-// Parameters: CLK_HZ, SCK_HZ (the driver uses 500 kHz), GUARD_US, ADDRESS (8), SERVO (1 or 2), ENABLE.
+// Parameters: CLK_HZ, SCK_HZ (the driver uses 500 kHz; at most CLK_HZ / 2), GUARD_US, ADDRESS (8; one byte), SERVO
+// (1 or 2), ENABLE.
 // Reset (synchronous): cs_n high, SCK and MOSI low, every enabled slot due, the first message a guard time later.
 `default_nettype none
 
@@ -48,6 +49,18 @@ module gopigo3_spi #(
     output reg         cs_n,
     output wire        busy
 );
+
+    generate
+        if (SERVO != 1 && SERVO != 2) begin : servo_out_of_range
+            $error("gopigo3_spi: SERVO is 1 or 2 (the GoPiGo3's servo ports)");
+        end
+        if (SCK_HZ < 1 || CLK_HZ < 2 * SCK_HZ) begin : sck_out_of_range
+            $error("gopigo3_spi: SCK_HZ must be 1 .. CLK_HZ / 2");
+        end
+        if (ADDRESS < 0 || ADDRESS > 255) begin : address_out_of_range
+            $error("gopigo3_spi: ADDRESS must be 0 .. 255 (one byte)");
+        end
+    endgenerate
 
     localparam integer HALF  = (CLK_HZ + 2 * SCK_HZ - 1) / (2 * SCK_HZ);  // cycles per SCK half, rounded up
     localparam integer GUARD = (CLK_HZ / 1000 * GUARD_US + 999) / 1000;  // cycles, rounded up; GUARD_US >= 1

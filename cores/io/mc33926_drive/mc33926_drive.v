@@ -9,7 +9,8 @@
 // a runt pulse. dir changes with the PWM period whose duty has the new sign, never within a period: a
 // reversal cannot drive the rest of a period at the old magnitude the new way.
 //
-// Parameters: CLK_HZ (frequency of clk), PWM_HZ (PWM frequency), WIDTH (bits of the signed command).
+// Parameters: CLK_HZ (frequency of clk), PWM_HZ (PWM frequency: 1 .. 20 kHz, the MC33926's data sheet maximum,
+// and at most CLK_HZ / 2), WIDTH (bits of the signed command, at least 2).
 // Reset (synchronous): PWM low, dir 1, duty 0.
 `default_nettype none
 
@@ -29,6 +30,15 @@ module mc33926_drive #(
 
     localparam integer MW = (WIDTH + 1 > PWMW) ? WIDTH + 1 : PWMW;  // holds |cmd| and PERIOD
     localparam [MW-1:0] FULL = PERIOD[MW-1:0];
+
+    generate
+        if (PWM_HZ < 1 || PWM_HZ > 20_000 || PERIOD < 2) begin : pwm_out_of_range
+            $error("mc33926_drive: PWM_HZ must be 1 .. 20000 and at most CLK_HZ / 2");
+        end
+        if (WIDTH < 2) begin : width_out_of_range
+            $error("mc33926_drive: WIDTH must be at least 2");
+        end
+    endgenerate
 
     wire [MW-1:0] magnitude = cmd[WIDTH-1] ? -{{(MW - WIDTH){1'b1}}, cmd} : {{(MW - WIDTH){1'b0}}, cmd};
     reg  [PWMW-1:0] duty;

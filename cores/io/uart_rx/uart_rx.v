@@ -7,7 +7,8 @@
 // error. A low stop bit is a framing error: error pulses, the byte is dropped, and the receiver waits for
 // the line to go high before the next start.
 //
-// Parameters: CLK_HZ (frequency of clk), BAUD (bits per second).
+// Parameters: CLK_HZ (frequency of clk), BAUD (bits per second); CLK_HZ / BAUD must be at least 40: the bit time
+// is counted in whole clocks, and at 40 or more the rounding costs at most 2.5 % of the 5 % an 8N1 frame tolerates.
 // Outputs: valid pulses for one cycle with data; error pulses on a framing error.
 // Reset (synchronous): idle, outputs low, the synchronizer at the idle level (high).
 `default_nettype none
@@ -27,6 +28,12 @@ module uart_rx #(
     localparam integer BIT = CLK_HZ / BAUD;
     localparam integer CW  = $clog2(BIT + 1);
     localparam [1:0] IDLE = 2'd0, START = 2'd1, BITS = 2'd2, STOP = 2'd3;
+
+    generate
+        if (BAUD < 1 || CLK_HZ < 40 * BAUD) begin : baud_out_of_range
+            $error("uart_rx: CLK_HZ / BAUD must be at least 40");
+        end
+    endgenerate
 
     reg [1:0] sync;
     wire      line = sync[1];

@@ -6,7 +6,7 @@
 // src_valid until 4 destination clock edges later and pulses are at least that far apart: true of
 // once-per-frame detection results, which hold for a whole frame.
 //
-// Parameters: BITS, the width of the data.
+// Parameters: BITS, the width of the data (at least 1).
 // Reset: each side has its own synchronous reset; reset both together (a source reset alone flips the
 // toggle back, which the destination would take for a pulse). After both, dst_valid is low, dst_data zero.
 `default_nettype none
@@ -23,6 +23,12 @@ module pulse_data_sync #(
     output reg             dst_valid,
     output reg  [BITS-1:0] dst_data
 );
+
+    generate
+        if (BITS < 1) begin : bits_out_of_range
+            $error("pulse_data_sync: BITS must be at least 1");
+        end
+    endgenerate
 
     reg src_toggle;
     always @(posedge src_clk) begin

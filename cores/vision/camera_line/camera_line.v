@@ -64,6 +64,12 @@ module camera_line #(
     output wire [8*BW-1:0] histogram
 );
 
+    generate
+        if (PROCESSED_FRAME != 0 && PROCESSED_FRAME != 1) begin : processed_frame_not_a_flag
+            $error("camera_line: PROCESSED_FRAME is 0 or 1");
+        end
+    endgenerate
+
     localparam integer XW = $clog2(WIDTH);
     localparam integer YW = $clog2(HEIGHT);
     localparam integer RESULT_BITS = 8 * BW + CW + 3 + 8;

@@ -20,9 +20,9 @@
 // Parameters
 //   WIDTH, HEIGHT  frame size in pixels (pix_x < WIDTH).
 //   HIGH, LOW      pixel_pass thresholds.
-//   PROX_T1..T7    proximity thresholds in pixels; defaults scale with the frame: WIDTH*HEIGHT/150,
-//                  doubling (128, 256, ... 8192 at 160x120, as published).
-//   CENTER_SHIFT   tolerance of the centred rule, as a right shift of h3 + h4 (3: 1/8).
+//   PROX_T1..T7    proximity thresholds in pixels (detect_decide's); defaults scale with the frame:
+//                  WIDTH*HEIGHT/150, doubling (128, 256, ... 8192 at 160x120, as published).
+//   CENTER_SHIFT   tolerance of the centred rule, as a right shift of h3 + h4 (3: 1/8; detect_decide's).
 //
 // Reset: synchronous; clears the counts, the scan and the outputs (centroid 0, proximity 0).
 `default_nettype none

@@ -10,7 +10,8 @@
 //   count      total.
 // histogram and total must hold still from start to result_valid; cancel drops a scan in progress.
 //
-// Parameters: BW (bits per bin), CW (bits of the total), PROX_T1..T7, CENTER_SHIFT.
+// Parameters: BW (bits per bin), CW (bits of the total), PROX_T1..T7 (1 <= PROX_T1 <= ... <= PROX_T7 < 2**CW),
+// CENTER_SHIFT (0 .. CW).
 // Reset (synchronous): no scan, outputs zero.
 `default_nettype none
 
@@ -39,9 +40,32 @@ module detect_decide #(
 );
 
     generate
-        if (PROX_T1 < 1 || PROX_T2 < PROX_T1 || PROX_T3 < PROX_T2 || PROX_T4 < PROX_T3 || PROX_T5 < PROX_T4
-            || PROX_T6 < PROX_T5 || PROX_T7 < PROX_T6 || PROX_T7 >= (1 << CW)) begin : thresholds_out_of_order
-            $error("detect_decide: needs 1 <= PROX_T1 <= ... <= PROX_T7 < 2**CW");
+        if (PROX_T1 < 1) begin : t1_out_of_range
+            $error("detect_decide: PROX_T1 must be at least 1");
+        end
+        if (PROX_T2 < PROX_T1) begin : t2_out_of_order
+            $error("detect_decide: PROX_T2 must be at least PROX_T1");
+        end
+        if (PROX_T3 < PROX_T2) begin : t3_out_of_order
+            $error("detect_decide: PROX_T3 must be at least PROX_T2");
+        end
+        if (PROX_T4 < PROX_T3) begin : t4_out_of_order
+            $error("detect_decide: PROX_T4 must be at least PROX_T3");
+        end
+        if (PROX_T5 < PROX_T4) begin : t5_out_of_order
+            $error("detect_decide: PROX_T5 must be at least PROX_T4");
+        end
+        if (PROX_T6 < PROX_T5) begin : t6_out_of_order
+            $error("detect_decide: PROX_T6 must be at least PROX_T5");
+        end
+        if (PROX_T7 < PROX_T6) begin : t7_out_of_order
+            $error("detect_decide: PROX_T7 must be at least PROX_T6");
+        end
+        if (PROX_T7 >= (1 << CW)) begin : t7_out_of_range
+            $error("detect_decide: PROX_T7 must be under 2**CW (the total's width)");
+        end
+        if (CENTER_SHIFT < 0 || CENTER_SHIFT > CW) begin : center_shift_out_of_range
+            $error("detect_decide: CENTER_SHIFT must be 0 .. CW");
         end
     endgenerate
 

@@ -18,7 +18,7 @@
 // timed_out is high with that result, in the cycle result_valid is (a dead camera must not stop the robot);
 // it holds with the outputs and clears with the next result that had both.
 //
-// Parameters: WIDTH, HEIGHT (of each camera's frame), PROX_T1..T7, CENTER_SHIFT, TIMEOUT_CYCLES.
+// Parameters: WIDTH, HEIGHT (of each camera's frame), PROX_T1..T7, CENTER_SHIFT (detect_decide's), TIMEOUT_CYCLES.
 // Reset (synchronous): nothing pending, outputs zero.
 `default_nettype none
 

@@ -22,7 +22,8 @@
 // it gets no pix_eof, so no detection is made from it, and the next VSYNC starts a good one. The lines the
 // downscale drops carry no pixel and are not checked (the closed loop's simulation shortens them to two bytes).
 //
-// Parameters: FORMAT, SRC_WIDTH, SRC_HEIGHT, SCALE (a power of two), PIXELS_PER_WORD (frame_buffer's).
+// Parameters: FORMAT (0 or 1), SRC_WIDTH, SRC_HEIGHT (multiples of SCALE), SCALE (1, 2, 4 or 8), PIXELS_PER_WORD
+// (frame_buffer's).
 // Reset (synchronous to pclk): waits for a VSYNC; outputs low.
 `default_nettype none
 `include "frame_address.vh"
@@ -58,6 +59,19 @@ module ov7670_capture #(
 
     localparam [SXW-1:0] SX_MAX = {SXW{1'b1}};
     localparam [SYW-1:0] SY_MAX = {SYW{1'b1}};
+
+    generate
+        if (FORMAT != 0 && FORMAT != 1) begin : format_out_of_range
+            $error("ov7670_capture: FORMAT is 0 (RGB565) or 1 (RGB444)");
+        end
+        if (SCALE != 1 && SCALE != 2 && SCALE != 4 && SCALE != 8) begin : scale_out_of_range
+            $error("ov7670_capture: SCALE is 1, 2, 4 or 8");
+        end
+        if (SRC_WIDTH < SCALE || SRC_HEIGHT < SCALE ||
+            SRC_WIDTH % SCALE != 0 || SRC_HEIGHT % SCALE != 0) begin : source_not_scalable
+            $error("ov7670_capture: SRC_WIDTH and SRC_HEIGHT must be multiples of SCALE");
+        end
+    endgenerate
 
     reg       vsync_q, href_q, href_prev;
     reg [7:0] d_q;

@@ -10,7 +10,7 @@
 //
 // Parameters
 //   HIGH  lowest 4-bit level of a selected channel.
-//   LOW   highest 4-bit level of an unselected channel.
+//   LOW   highest 4-bit level of an unselected channel: 0 <= LOW < HIGH <= 15.
 //
 // Combinational (a function of its inputs); the modules that use it register its result.
 `default_nettype none
@@ -23,6 +23,12 @@ module pixel_pass #(
     input  wire [2:0]  color,  // {red, green, blue}
     output wire        pass
 );
+
+    generate
+        if (LOW < 0 || LOW >= HIGH || HIGH > 15) begin : levels_out_of_range
+            $error("pixel_pass: needs 0 <= LOW < HIGH <= 15");
+        end
+    endgenerate
 
     wire [3:0] red   = rgb[11:8];
     wire [3:0] green = rgb[7:4];

@@ -12,7 +12,8 @@
 //
 // Parameters
 //   CLK_HZ   frequency of clk.
-//   SCCB_HZ  SIOC rate (default 100 kHz, the SCCB maximum).
+//   SCCB_HZ  SIOC rate (default 100 kHz, the SCCB maximum): 1 .. 100_000, and CLK_HZ at least 4 x SCCB_HZ (a
+//            bit takes four quarters of whole clocks).
 //
 // Interface: start (one cycle, while !busy) latches id, address and value; busy is high until the stop
 // completes; done pulses once at the end.
@@ -40,6 +41,15 @@ module sccb_master #(
     localparam integer STOP       = 4 + 27 * 4;      // start and 27 bits, four quarters each; then the stop:
     localparam integer STEPS      = STOP + 6;        // six quarters, so SIOC is high 2 before SIOD rises
     localparam integer STEP_WIDTH = $clog2(STEPS + 1);
+
+    generate
+        if (SCCB_HZ < 1 || SCCB_HZ > 100_000) begin : rate_out_of_range
+            $error("sccb_master: SCCB_HZ must be 1 .. 100000 (the SCCB maximum)");
+        end
+        if (CLK_HZ < 4 * SCCB_HZ) begin : clock_too_slow
+            $error("sccb_master: CLK_HZ must be at least 4 x SCCB_HZ");
+        end
+    endgenerate
 
     reg [QW-1:0]         quarter_count;
     reg [STEP_WIDTH-1:0] step;
