@@ -118,8 +118,8 @@ RANGES = [
     ("apps:follower_1cam", "follower", {}, "REAR", 2, "follower: REAR is 0 or 1", 1),
     ("apps:follower_1cam", "follower", {}, "FRONT_COLOR", 0, "follower: FRONT_COLOR and REAR_COLOR select at least "
      "one channel", 1),
-    ("apps:follower_1cam", "follower", {}, "VIEW_BUTTON", 0, "follower: COLOR_BUTTON and VIEW_BUTTON are two "
-     "different buttons", 1),
+    ("apps:follower_1cam", "follower", {"BUTTONS": 2}, "VIEW_BUTTON", 2,
+     "follower: VIEW_BUTTON must be a button of btn, 0 .. BUTTONS-1", 1),
     ("apps:follower_1cam", "follower", {}, "PROCESSED_FRAME", 2, "follower: PROCESSED_FRAME is 0 or 1", 1),
 ]
 

@@ -19,8 +19,8 @@
 // Parameters: FRONT (1 or 2), REAR (0 or 1), CLK_IN_HZ (board clock), CLK_HZ (system clock made from it),
 // SRC_WIDTH, SRC_HEIGHT, SCALE, FORMAT (camera_line), FRONT_COLOR, REAR_COLOR ({r, g, b} masks, not 0), K_MAGN,
 // K_STEER, LIMIT, HOLD_FRAMES (motor_ctrl), K_PAN, SERVO_DIRECTION, SEARCH_US (servo_pan), SCK_HZ (gopigo3_spi),
-// DISPLAY (0: no screen, 1), BPC, ZOOM_SHIFT (vga), BUTTONS (width of btn), COLOR_BUTTON, VIEW_BUTTON (two
-// different buttons of btn), BUTTON_HZ, POWERUP_CYCLES (before the camera is configured), PROCESSED_FRAME (1: the
+// DISPLAY (0: no screen, 1), BPC, ZOOM_SHIFT (vga), BUTTONS (width of btn), COLOR_BUTTON, VIEW_BUTTON (buttons
+// of btn), BUTTON_HZ, POWERUP_CYCLES (before the camera is configured), PROCESSED_FRAME (1: the
 // paper's architecture, a second, processed frame buffer per camera that the filtered view shows; 0, the
 // library's own: the filtered view is computed at read-out from the one buffer), PIXELS_PER_WORD (frame_buffer's
 // packing: by default 1 with the paper's architecture, as the published designs, else 3).
@@ -110,9 +110,13 @@ module follower #(
         if (PROCESSED_FRAME != 0 && PROCESSED_FRAME != 1) begin : processed_frame_not_a_flag
             $error("follower: PROCESSED_FRAME is 0 or 1");
         end
-        if (COLOR_BUTTON < 0 || COLOR_BUTTON >= BUTTONS || VIEW_BUTTON < 0 || VIEW_BUTTON >= BUTTONS ||
-            COLOR_BUTTON == VIEW_BUTTON) begin : buttons_out_of_range
-            $error("follower: COLOR_BUTTON and VIEW_BUTTON are two different buttons of 0 .. BUTTONS-1");
+        // Each check is of one parameter against those set before it: edalize sets a top's parameters one
+        // chparam at a time, in the .core's order, and yosys elaborates every step.
+        if (COLOR_BUTTON < 0 || COLOR_BUTTON >= BUTTONS) begin : color_button_out_of_range
+            $error("follower: COLOR_BUTTON must be a button of btn, 0 .. BUTTONS-1");
+        end
+        if (VIEW_BUTTON < 0 || VIEW_BUTTON >= BUTTONS) begin : view_button_out_of_range
+            $error("follower: VIEW_BUTTON must be a button of btn, 0 .. BUTTONS-1");
         end
     endgenerate
 
