@@ -10,7 +10,7 @@ import json
 import re
 import threading
 import warnings
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 
 from robobench.errors import ParseError
 from robobench.records import Record
@@ -147,3 +147,37 @@ def with_device(record: Record, part: str) -> Record:
     _note_disagreement(record.file, record.native_name, tool_available, rated, part, "the part's rated")
     return dataclasses.replace(record, device=part, family=family, available=available, percent=percent,
                                capacity_source=source)
+
+
+@dataclasses.dataclass(frozen=True)
+class Reader:
+    """What a reader reads: its name (the tool's first), how it recognises a file from its name and head (the
+    first characters; robobench.parsers.detect.HEAD), the file names it expects (for a directory's listing), its
+    parser, and the top-level module the report says it is of. Each parser module declares its own READERS."""
+
+    name: str
+    claims: Callable[[str, str], bool]  # (file name, head of the text) -> is it mine?
+    parse: Callable[[str, str], list[Record]]
+    suffixes: tuple[str, ...]
+    top: Callable[[str], str | None] = lambda _text: None
+
+
+def json_with(key: str) -> Callable[[str, str], bool]:
+    """A JSON file whose head has this key."""
+    return lambda name, head: head.lstrip().startswith("{") and f'"{key}"' in head
+
+
+def named(pattern: str) -> Callable[[str], str | None]:
+    """The top module as the report names it in the line ``pattern`` matches (its first group; the last such line,
+    as yosys names the top again after each hierarchy pass)."""
+    compiled = re.compile(pattern, re.M)
+    return lambda text: (found[-1] if (found := compiled.findall(text)) else None)
+
+
+def json_top(text: str) -> str | None:
+    """The one module of a flattened netlist or stat JSON (yosys' ``\\top``), None where there are several."""
+    try:
+        modules = json.loads(text).get("modules")
+    except (ValueError, AttributeError):
+        return None
+    return next(iter(modules)).lstrip("\\") if isinstance(modules, dict) and len(modules) == 1 else None

@@ -1,120 +1,37 @@
 # SPDX-License-Identifier: MIT
 """Which parser reads a file: decided by what the file says, not by its name alone.
 
-Each reader is a (name, test of the head of the file, parser). :func:`parse_file` reads a file and
-returns its records or raises :class:`ParseError` (``unknown report`` when no reader claims it);
+Each parser module declares its readers (robobench.parsers.common.Reader: a name, a test of the file's name and
+head, the file names it expects, a parser, the top module it names); this module gathers them. :func:`parse_file`
+reads a file and returns its records or raises :class:`ParseError` (``unknown report`` when no reader claims it);
 :func:`report_files` lists the reports under a directory.
 """
 
 from __future__ import annotations
 
 import contextlib
-import json
 import re
 import warnings
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
 from robobench.errors import ParseError, RobobenchError
 from robobench.parsers import builddir, gowin, icecube2, icetime, ise, lattice, nextpnr, quartus, vivado, yosys
-from robobench.parsers.common import ReportNote, with_device
+from robobench.parsers.common import Reader, ReportNote, json_top, with_device
 from robobench.records import Record
 from robobench.taxonomy import device_key, family_of
 
 HEAD = 4000  # characters every sniffer may look at
 
 
-@dataclass(frozen=True)
-class Reader:
-    name: str
-    claims: Callable[[str, str], bool]  # (file name, head of the text) -> is it mine?
-    parse: Callable[[str, str], list[Record]]
-    top: Callable[[str], str | None] = lambda _text: None  # the top-level module the report says it is of
-
-
-def _json_with(key: str) -> Callable[[str, str], bool]:
-    return lambda name, head: head.lstrip().startswith("{") and f'"{key}"' in head
-
-
-def _named(pattern: str) -> Callable[[str], str | None]:
-    """The top module as the report names it in the line ``pattern`` matches (its first group; the last such line,
-    as yosys names the top again after each hierarchy pass)."""
-    compiled = re.compile(pattern, re.M)
-    return lambda text: (found[-1] if (found := compiled.findall(text)) else None)
-
-
-def _json_top(text: str) -> str | None:
-    """The one module of a flattened netlist or stat JSON (yosys' ``\\top``), None where there are several."""
-    try:
-        modules = json.loads(text).get("modules")
-    except (ValueError, AttributeError):
-        return None
-    return next(iter(modules)).lstrip("\\") if isinstance(modules, dict) and len(modules) == 1 else None
-
-
-LATTICE_TOP = r"^\s*(?:Lattice Mapping Report File for Design Module '([^']+)'|Design(?: name)?:\s+(\S+))"
-
-
-def _lattice_top(text: str) -> str | None:
-    found = re.search(LATTICE_TOP, text, re.M)
-    return (found.group(1) or found.group(2)) if found else None
-
-
-READERS = [
-    Reader("yosys stat JSON", lambda n, h: _json_with("modules")(n, h) and '"creator": "Yosys' in h,
-           yosys.parse_stat_json, _json_top),
-    # nextpnr writes its keys sorted: a long "critical_paths" can push "utilization" past the head.
-    Reader("nextpnr report JSON", lambda n, h: _json_with("utilization")(n, h) or h.startswith('{"critical_paths"'),
-           nextpnr.parse_report_json),
-    Reader("nextpnr routed netlist", lambda n, h: _json_with("modules")(n, h)
-           and '"creator": "Next Generation Place and Route' in h, nextpnr.parse_routed_netlist, _json_top),
-    Reader("yosys log", lambda n, h: bool(re.search(r"^\s*\|\s+yosys -- Yosys Open SYnthesis Suite|"
-                                                    r"^-- (?:Running command|Executing script)|"
-                                                    r"^\d+\. Executing .* frontend|"
-                                                    r"^\d+(?:\.\d+)*\. Printing statistics\.$", h, re.M)),
-           yosys.parse_log, _named(r"^Top module:\s+\\?(\S+)")),
-    Reader("nextpnr log", lambda n, h: h.startswith("Info: ") or "\nInfo: Logic utilisation before packing" in h,
-           nextpnr.parse_log),
-    Reader("Lattice map report", lambda n, h: "Lattice Mapping Report File" in h, lattice.parse_map_report,
-           _lattice_top),
-    Reader("Lattice place-and-route report", lambda n, h: "PAR: Place And Route" in h, lattice.parse_par_report,
-           _lattice_top),
-    Reader("Lattice timing report", lambda n, h: "Lattice TRACE Report" in h or "Lattice Timing Report" in h,
-           lattice.parse_trace_report, _lattice_top),
-    Reader("ISE map report", lambda n, h: ise.TITLE in h[:300], ise.parse_map_report,
-           _named(rf"{ise.TITLE} '([^']+)'")),
-    Reader("ISE place-and-route report", lambda n, h: bool(ise.PAR.match(h)), ise.parse_par_report),
-    Reader("XST synthesis report", lambda n, h: bool(ise.XST.match(h)), ise.parse_xst_report),
-    Reader("ISE timing report", lambda n, h: bool(re.search(r"^Release \d+\.\d+ Trace\b", h[:300], re.M)),
-           ise.parse_trace_report),
-    Reader("Vivado utilization", lambda n, h: "| Tool Version : Vivado" in h and "Utilization Design Information" in h,
-           vivado.parse_utilization, _named(r"^\|\s*Design\s*:\s*(\S+)")),
-    Reader("Vivado timing summary", lambda n, h: "Tool Version" in h and "report_timing_summary" in h,
-           vivado.parse_timing_summary, _named(r"^\|\s*Design\s*:\s*(\S+)")),
-    Reader("Quartus fitter summary", lambda n, h: h.startswith("Fitter Status :") or h.startswith("Flow report for")
-           or h.startswith("Fitter report for"), quartus.parse_fit_summary,
-           _named(r"^;?\s*Top-level Entity Name\s*[:;]\s*([^\s;]+)")),
-    Reader("Quartus synthesis summary", lambda n, h: h.startswith(quartus.SYNTHESIS_STATUS),
-           quartus.parse_synthesis_summary, _named(r"^Top-level Entity Name\s*:\s*(\S+)")),
-    Reader("Quartus timing report", lambda n, h: "Timing Analyzer report for" in h[:200] or
-           "TimeQuest Timing Analyzer report for" in h[:200], quartus.parse_timing_report),
-    Reader("GOWIN EDA place-and-route report", lambda n, h: "Gowin Semiconductor Corporation" in h[:200]
-           and bool(gowin.TITLE_LINE.search(h)), gowin.parse_pnr_report),
-    Reader("GOWIN EDA timing report", lambda n, h: gowin.TIMING_TITLE in h[:400]
-           and "Gowin Semiconductor Corporation" in h, gowin.parse_timing_report),
-    Reader("iCEcube2 placer log", lambda n, h: icecube2.TITLE in h, icecube2.parse_placer_log),
-    Reader("iCEcube2 flow report", lambda n, h: icecube2.REPORT_TITLE in h[:300], icecube2.parse_flow_report),
-    Reader("iCEcube2 timing report", lambda n, h: icecube2.TIMER_TITLE in h[:300], icecube2.parse_timing_report),
-    Reader("iCEcube2 packer log", lambda n, h: icecube2.PACKER_TITLE in h, icecube2.parse_packer_log),
-    Reader("iCEcube2 router log", lambda n, h: icecube2.ROUTER_TITLE in h, icecube2.refuse_router_log),
-    Reader("Synplify log", lambda n, h: bool(icecube2.SYNPLIFY_TITLE.match(h)), icecube2.parse_synplify_srr),
-    Reader("icetime report", lambda n, h: icetime.TITLE in h[:300], icetime.parse_report),
-]
+# The reader modules, each declaring what it reads (parsers/<tool>.py's READERS): a file is the first reader's
+# that claims it, and no file of the corpus is claimed by two (tests/bench/test_readers_registry.py).
+READER_MODULES = (yosys, nextpnr, lattice, ise, vivado, quartus, gowin, icecube2, icetime)
+READERS = [reader for module in READER_MODULES for reader in module.READERS]
 # The tools whose reports are read, as the readers name them (Lattice: Diamond and Radiant).
 KNOWN_TOOLS = tuple(dict.fromkeys(reader.name.split()[0] for reader in READERS))
-REPORT_SUFFIXES = (".mrp .par .twr .srr .syr .rpt .rpt.txt .summary .log _stat.json report.json routed.json "
-                   "_tr_content.html")
+REPORT_SUFFIXES = " ".join(dict.fromkeys(suffix for reader in READERS for suffix in reader.suffixes))
 REPORT_NAMES = re.compile("(" + "|".join(map(re.escape, REPORT_SUFFIXES.split())) + ")$")
 
 
@@ -239,7 +156,7 @@ def parse_paths(paths: Sequence[Path], device: str | None = None) -> Parsed:
                 result.errors.append(str(error))
                 continue
             stat = directory / builddir.STAT_JSON
-            if stat.is_file() and (top := _json_top(read_text(stat))):
+            if stat.is_file() and (top := json_top(read_text(stat))):
                 result.tops[str(directory)] = top
             if device:
                 with noting(result.notes):

@@ -14,7 +14,7 @@ from __future__ import annotations
 import re
 
 from robobench.errors import ParseError
-from robobench.parsers.common import CTIME, RecordMaker, iso_date, report_lines, require_complete
+from robobench.parsers.common import CTIME, Reader, RecordMaker, iso_date, report_lines, require_complete
 from robobench.records import Record
 from robobench.taxonomy import GOWIN_EDA
 
@@ -172,3 +172,11 @@ def parse_timing_report(text: str, path: str) -> list[Record]:
         records.append(maker.fmax(clock, clock, float(actual.group("mhz")),
                                   float(constraint.group("mhz")) if constraint else None, met))
     return records
+
+
+READERS = (
+    Reader("GOWIN EDA place-and-route report", lambda n, h: "Gowin Semiconductor Corporation" in h[:200]
+           and bool(TITLE_LINE.search(h)), parse_pnr_report, (".rpt.txt",)),
+    Reader("GOWIN EDA timing report", lambda n, h: TIMING_TITLE in h[:400] and "Gowin Semiconductor Corporation" in h,
+           parse_timing_report, ("_tr_content.html",)),
+)

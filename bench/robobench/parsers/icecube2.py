@@ -45,7 +45,7 @@ from __future__ import annotations
 import re
 
 from robobench.errors import ParseError
-from robobench.parsers.common import RecordMaker, note, number, report_lines, require_complete
+from robobench.parsers.common import Reader, RecordMaker, note, number, report_lines, require_complete
 from robobench.records import Record
 from robobench.taxonomy import (
     CONSTANT_DRIVERS,
@@ -323,3 +323,14 @@ def refuse_router_log(text: str, path: str) -> list[Record]:
     raise ParseError(path, title + 1, "a report with resource or timing figures (iCEcube2's router log prints "
                      "none: the routed design's are in sbt/outputs/<top>_sbt.rpt and timer/<top>_timing.rpt)",
                      "the router's log")
+
+
+# iCEcube2's placer, flow report, timer, packer and router, and the Synplify Pro it ships.
+READERS = (
+    Reader("iCEcube2 placer log", lambda n, h: TITLE in h, parse_placer_log, (".log",)),
+    Reader("iCEcube2 flow report", lambda n, h: REPORT_TITLE in h[:300], parse_flow_report, (".rpt",)),
+    Reader("iCEcube2 timing report", lambda n, h: TIMER_TITLE in h[:300], parse_timing_report, (".rpt",)),
+    Reader("iCEcube2 packer log", lambda n, h: PACKER_TITLE in h, parse_packer_log, (".log",)),
+    Reader("iCEcube2 router log", lambda n, h: ROUTER_TITLE in h, refuse_router_log, (".log",)),
+    Reader("Synplify log", lambda n, h: bool(SYNPLIFY_TITLE.match(h)), parse_synplify_srr, (".srr",)),
+)

@@ -9,7 +9,7 @@ from __future__ import annotations
 import re
 
 from robobench.errors import ParseError
-from robobench.parsers.common import RecordMaker, report_lines, require_complete
+from robobench.parsers.common import Reader, RecordMaker, report_lines, require_complete
 from robobench.records import Record
 from robobench.taxonomy import OPEN_FLOW
 
@@ -27,3 +27,6 @@ def parse_report(text: str, path: str) -> list[Record]:
         raise ParseError(path, len(lines), "'Total path delay: X ns (Y MHz)'", "none")
     maker = RecordMaker(path, "icetime", None, None, OPEN_FLOW, family="iCE40")
     return [maker.fmax("critical path", None, float(totals[-1].group("mhz")), None, None)]
+
+
+READERS = (Reader("icetime report", lambda n, h: TITLE in h[:300], parse_report, (".rpt",)),)

@@ -15,7 +15,7 @@ from __future__ import annotations
 import re
 
 from robobench.errors import ParseError
-from robobench.parsers.common import CTIME, RecordMaker, iso_date, number, report_lines, require_complete
+from robobench.parsers.common import CTIME, Reader, RecordMaker, iso_date, named, number, report_lines, require_complete
 from robobench.records import Record
 from robobench.taxonomy import ISE
 
@@ -231,3 +231,13 @@ def parse_trace_report(text: str, path: str) -> list[Record]:
                 for name, group, target, fmax, met in constraints if fmax is not None]
     return [maker.fmax(f"Clock to Setup on destination clock {clock}", clock, 1000.0 / delay, None, None,
                        derived=True) for clock, delay in _setup_tables(lines) if delay > 0]
+
+
+# ISE's map, place-and-route, XST and TRCE reports.
+READERS = (
+    Reader("ISE map report", lambda n, h: TITLE in h[:300], parse_map_report, (".mrp",), named(rf"{TITLE} '([^']+)'")),
+    Reader("ISE place-and-route report", lambda n, h: bool(PAR.match(h)), parse_par_report, (".par",)),
+    Reader("XST synthesis report", lambda n, h: bool(XST.match(h)), parse_xst_report, (".syr",)),
+    Reader("ISE timing report", lambda n, h: bool(re.search(r"^Release \d+\.\d+ Trace\b", h[:300], re.M)),
+           parse_trace_report, (".twr",)),
+)

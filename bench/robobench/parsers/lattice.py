@@ -20,7 +20,7 @@ import re
 from collections.abc import Iterator
 
 from robobench.errors import ParseError
-from robobench.parsers.common import CTIME, RecordMaker, iso_date, note, report_lines, require_complete
+from robobench.parsers.common import CTIME, Reader, RecordMaker, iso_date, note, report_lines, require_complete
 from robobench.records import Record
 from robobench.taxonomy import DIAMOND, LATTICE_PACKAGES, device_key
 
@@ -367,3 +367,22 @@ def parse_radiant_timing(text: str, path: str) -> list[Record]:
         if actual is not None:
             records.append(maker.fmax(f'Clock "{name}"', name, actual, target, actual >= target if target else None))
     return records
+
+
+LATTICE_TOP = re.compile(r"^\s*(?:Lattice Mapping Report File for Design Module '([^']+)'|Design(?: name)?:\s+(\S+))",
+                         re.M)
+
+
+def _top(text: str) -> str | None:
+    found = LATTICE_TOP.search(text)
+    return (found.group(1) or found.group(2)) if found else None
+
+
+# Diamond's and Radiant's map, place-and-route and timing reports.
+READERS = (
+    Reader("Lattice map report", lambda n, h: "Lattice Mapping Report File" in h, parse_map_report, (".mrp",), _top),
+    Reader("Lattice place-and-route report", lambda n, h: "PAR: Place And Route" in h, parse_par_report, (".par",),
+           _top),
+    Reader("Lattice timing report", lambda n, h: "Lattice TRACE Report" in h or "Lattice Timing Report" in h,
+           parse_trace_report, (".twr",), _top),
+)

@@ -19,7 +19,16 @@ from __future__ import annotations
 import re
 
 from robobench.errors import ParseError
-from robobench.parsers.common import RecordMaker, load_json, note, report_lines, require_complete
+from robobench.parsers.common import (
+    Reader,
+    RecordMaker,
+    json_top,
+    json_with,
+    load_json,
+    note,
+    report_lines,
+    require_complete,
+)
 from robobench.records import Record
 from robobench.taxonomy import CONSTANT_DRIVERS, GATEMATE, GOWIN, NEXUS, OPEN_FLOW
 
@@ -262,3 +271,14 @@ def parse_log(text: str, path: str, tool: str = "nextpnr", tool_version: str | N
         records.append(maker.fmax(net, clock_name(net), float(match.group("fmax")),
                                   float(match.group("constraint")), match.group("verdict") == "PASS"))
     return records
+
+
+# nextpnr writes its report's keys sorted: a long "critical_paths" can push "utilization" past the head.
+READERS = (
+    Reader("nextpnr report JSON", lambda n, h: json_with("utilization")(n, h) or h.startswith('{"critical_paths"'),
+           parse_report_json, ("report.json",)),
+    Reader("nextpnr routed netlist", lambda n, h: json_with("modules")(n, h)
+           and '"creator": "Next Generation Place and Route' in h, parse_routed_netlist, ("routed.json",), json_top),
+    Reader("nextpnr log", lambda n, h: h.startswith("Info: ") or "\nInfo: Logic utilisation before packing" in h,
+           parse_log, (".log",)),
+)

@@ -17,7 +17,7 @@ import re
 from collections.abc import Callable
 
 from robobench.errors import ParseError
-from robobench.parsers.common import RecordMaker, iso_date, number, report_lines, require_complete
+from robobench.parsers.common import Reader, RecordMaker, iso_date, named, number, report_lines, require_complete
 from robobench.records import Record
 from robobench.taxonomy import QUARTUS
 
@@ -214,6 +214,18 @@ def _mhz(text: str | None) -> float | None:
     return float(found.group(1)) if found else None
 
 
+TIMING_SUMMARY_TITLE = "Timing Analyzer Summary"
+
+
+def refuse_timing_summary(text: str, path: str) -> list[Record]:
+    """The ``.sta.summary``: slacks per clock and corner, no Fmax (that is in the ``.sta.rpt``), and clocks named
+    only inside the check's title: nothing a table could trust as a clock's figure."""
+    lines = report_lines(text)
+    title = next((i for i, line in enumerate(lines) if line.strip() == TIMING_SUMMARY_TITLE), 0)
+    raise ParseError(path, title + 1, "a report with resource or timing figures (the timing summary prints slacks "
+                     "only: the Fmax is in <revision>.sta.rpt)", "the Timing Analyzer's slack summary")
+
+
 def parse_timing_report(text: str, path: str) -> list[Record]:
     """Fmax per clock from the ``.sta.rpt``'s slow corner with the highest temperature (read as a number); its
     constraint is the clock's frequency in the Clocks table (PLL outputs are generated clocks there) and it is met
@@ -287,3 +299,17 @@ def parse_synthesis_summary(text: str, path: str) -> list[Record]:
         raise ParseError(path, 1, "a count in the Analysis & Synthesis summary",
                          "'N/A' for every count (they are counted after the fitter's partition merge)")
     return records
+
+
+# The fitter's summary (also its report and the flow report), Analysis & Synthesis' summary, the timing report.
+READERS = (
+    Reader("Quartus fitter summary", lambda n, h: h.startswith("Fitter Status :") or h.startswith("Flow report for")
+           or h.startswith("Fitter report for"), parse_fit_summary, (".summary", ".rpt"),
+           named(r"^;?\s*Top-level Entity Name\s*[:;]\s*([^\s;]+)")),
+    Reader("Quartus synthesis summary", lambda n, h: h.startswith(SYNTHESIS_STATUS), parse_synthesis_summary,
+           (".summary",), named(r"^Top-level Entity Name\s*:\s*(\S+)")),
+    Reader("Quartus timing report", lambda n, h: "Timing Analyzer report for" in h[:200] or
+           "TimeQuest Timing Analyzer report for" in h[:200], parse_timing_report, (".rpt",)),
+    Reader("Quartus timing summary", lambda n, h: TIMING_SUMMARY_TITLE in h[:200].splitlines()[:3],
+           refuse_timing_summary, (".summary",)),
+)

@@ -21,7 +21,7 @@ from __future__ import annotations
 import re
 
 from robobench.errors import ParseError
-from robobench.parsers.common import RecordMaker, iso_date, number, report_lines, require_complete
+from robobench.parsers.common import Reader, RecordMaker, iso_date, named, number, report_lines, require_complete
 from robobench.records import Record
 from robobench.taxonomy import VIVADO
 
@@ -247,3 +247,12 @@ def parse_timing_summary(text: str, path: str) -> list[Record]:
             raise ParseError(path, line, f"a WNS below the period of {clock}", f"{wns}")
         records.append(maker.fmax(clock, clock, 1000.0 / (period - wns), frequency, wns >= 0))
     return records
+
+
+DESIGN = r"^\|\s*Design\s*:\s*(\S+)"  # the top module, in every report's header
+READERS = (
+    Reader("Vivado utilization", lambda n, h: "| Tool Version : Vivado" in h and "Utilization Design Information" in h,
+           parse_utilization, (".rpt",), named(DESIGN)),
+    Reader("Vivado timing summary", lambda n, h: "Tool Version" in h and "report_timing_summary" in h,
+           parse_timing_summary, (".rpt",), named(DESIGN)),
+)

@@ -16,7 +16,16 @@ from __future__ import annotations
 import re
 
 from robobench.errors import ParseError
-from robobench.parsers.common import RecordMaker, load_json, report_lines, require_complete
+from robobench.parsers.common import (
+    Reader,
+    RecordMaker,
+    json_top,
+    json_with,
+    load_json,
+    named,
+    report_lines,
+    require_complete,
+)
 from robobench.records import Record
 from robobench.taxonomy import (
     GATEMATE,
@@ -167,3 +176,15 @@ def parse_stat_json(text: str, path: str, device: str | None = None) -> list[Rec
     # (beside the cells inside it): those are not hardware of their own.
     cells = {str(k): float(v) for k, v in by_type.items() if k not in stat["modules"]}
     return _records(cells, path, match.group(1) if match else None, device)
+
+
+# How robobench.parsers.detect finds yosys' reports: its stat JSON (--json of stat), and its log.
+READERS = (
+    Reader("yosys stat JSON", lambda n, h: json_with("modules")(n, h) and '"creator": "Yosys' in h, parse_stat_json,
+           ("_stat.json",), json_top),
+    Reader("yosys log", lambda n, h: bool(re.search(r"^\s*\|\s+yosys -- Yosys Open SYnthesis Suite|"
+                                                    r"^-- (?:Running command|Executing script)|"
+                                                    r"^\d+\. Executing .* frontend|"
+                                                    r"^\d+(?:\.\d+)*\. Printing statistics\.$", h, re.M)),
+           parse_log, (".log", ".rpt"), named(r"^Top module:\s+\\?(\S+)")),  # Amaranth keeps it as <top>.rpt
+)
