@@ -34,6 +34,9 @@ matplotlib.rcParams["svg.hashsalt"] = "fpga-robotics"
 FORMATS = ("png", "svg")
 # The figures are redrawn when the code that draws them changes, not only their data.
 _SOURCE = hashlib.sha256(Path(__file__).read_bytes()).hexdigest()
+# The report page shows a figure at its own size up to 1385 px (1400 less a scroll bar): a figure at most 14 inches
+# wide (1344 px) is not scaled down, so its smallest text, 7 pt, is 9.3 px high there.
+MAX_WIDTH = 14.0
 TREND_METRICS = (("TRELLIS_COMB", "ECP5 TRELLIS_COMB (LUT4 sites), nextpnr"), ("DP16KD", "ECP5 DP16KD blocks, nextpnr"),
                  ("ICESTORM_LC", "iCE40 ICESTORM_LC (logic cells), nextpnr"))
 
@@ -47,11 +50,14 @@ def subplots(*grid: int, **options):
 
 
 def save_figure(figure: Figure, directory: Path, name: str) -> list[Path]:
+    """The figure as PNG and SVG; the SVG keeps its text as text (the page's test measures it, a reader can
+    search and copy it)."""
     paths = []
     for fmt in FORMATS:
         buffer = io.BytesIO()
-        figure.savefig(buffer, format=fmt, dpi=110, bbox_inches="tight", metadata={"Date": None} if fmt == "svg"
-                       else {"Software": None})
+        with matplotlib.rc_context({"svg.fonttype": "none"}):
+            figure.savefig(buffer, format=fmt, dpi=110, bbox_inches="tight",
+                           metadata={"Date": None} if fmt == "svg" else {"Software": None})
         path = directory / f"{name}.{fmt}"
         write_atomically(path, buffer.getvalue())
         paths.append(path)
@@ -115,14 +121,14 @@ def fig9(results: pd.DataFrame, directory: Path, toolchains: tuple[str, ...] = D
     if "yosys+nextpnr" in toolchains:  # ours is packed SLICEs, the paper's open flow printed a cell count there
         ticks[resources.index("logic")] += "\n(ours: packed SLICE sites)"
     resolutions = _resolutions()
-    figure, axes = subplots(1, len(APPS), figsize=(4.6 * len(APPS), 4.2), sharey=True)
+    figure, axes = subplots(1, len(APPS), figsize=(min(4.6 * len(APPS), MAX_WIDTH), 4.2), sharey=True)
     width = 0.8 / len(series)
     for axis, app in zip(axes, APPS, strict=True):
         for k, (label, values) in enumerate(series.items()):
             heights = [float(values.loc[r, app]) if r in values.index and app in values and pd.notna(values.loc[r, app])
                        else 0.0 for r in resources]
             bars = axis.bar([x + k * width for x in range(len(resources))], heights, width, label=label)
-            axis.bar_label(bars, labels=[f"{h:g}" if h else "" for h in heights], fontsize=6, padding=1)
+            axis.bar_label(bars, labels=[f"{h:g}" if h else "" for h in heights], fontsize=7, padding=1)
         axis.set_xticks([x + width * (len(series) - 1) / 2 for x in range(len(resources))], ticks, fontsize=7)
         axis.set_title(f"{app} ({resolutions.get(app, '')})", fontsize=9)
     axes[0].set_ylabel("% of the part's capacity")
@@ -144,7 +150,8 @@ def families(results: pd.DataFrame, directory: Path, layout: family_table.Layout
         return []
     table = family_table.long_table(results, layout=layout)
     rated = table[table["resource"].isin(FAMILY_CLASSES) & table["percent"].notna()]
-    figure, axes = subplots(1, len(layout.apps), figsize=(4.4 * len(layout.apps), 4.2), sharey=True, squeeze=False)
+    figure, axes = subplots(1, len(layout.apps), figsize=(min(3.5 * len(layout.apps), MAX_WIDTH), 4.2), sharey=True,
+                            squeeze=False)
     axes = axes[0]
     names = [f.name for f in layout.families if f.name in set(rated["family"])]
     width = 0.8 / max(1, len(names))
@@ -152,8 +159,8 @@ def families(results: pd.DataFrame, directory: Path, layout: family_table.Layout
         for k, name in enumerate(names):
             mine = rated[(rated["app"] == app) & (rated["family"] == name)].set_index("resource")["percent"]
             heights = [float(mine.get(c, 0.0)) for c in FAMILY_CLASSES]
-            bars = axis.bar([x + k * width for x in range(len(FAMILY_CLASSES))], heights, width, label=name)
-            axis.bar_label(bars, labels=[f"{h:g}" if h else "" for h in heights], fontsize=6, padding=1)
+            # no value labels: seven families' bars are too narrow for them (Table 5 has the numbers)
+            axis.bar([x + k * width for x in range(len(FAMILY_CLASSES))], heights, width, label=name)
         axis.set_xticks([x + width * (len(names) - 1) / 2 for x in range(len(FAMILY_CLASSES))], FAMILY_CLASSES,
                         fontsize=7)
         axis.set_title(app, fontsize=9)
@@ -181,7 +188,8 @@ def fmax(results: pd.DataFrame, directory: Path,
     families = list(dict.fromkeys(family_of))
     counts = [int((family_of == f).sum()) for f in families] or [1]
     # a row per family, each as wide as its bars need: the widths differ, the bars do not
-    figure, axes = subplots(len(counts), 1, figsize=(max(8.0, 0.36 * max(counts)), 2.9 * len(counts)),
+    figure, axes = subplots(len(counts), 1, figsize=(min(max(8.0, 0.36 * max(counts)), MAX_WIDTH),
+                                                     2.9 * len(counts)),
                             squeeze=False)
     flat = [row[0] for row in axes]
     if clocks.empty:
@@ -195,8 +203,9 @@ def fmax(results: pd.DataFrame, directory: Path,
         bars = axis.bar(positions, values, color=colors)
         axis.bar_label(bars, fmt="%.0f", fontsize=7, padding=1)
         axis.scatter(positions, goals, color="black", marker="_", s=300, zorder=3)
-        labels = [f"{r.design}\n{r.target}\n{_short_clock(str(r.clock))}" for r in group.itertuples()]
-        axis.set_xticks(list(positions), labels, fontsize=6, rotation=90)
+        # two lines a bar (the design and target, then the clock): three would not fit a bar's width
+        labels = [f"{r.design} {r.target}\n{_short_clock(str(r.clock))}" for r in group.itertuples()]
+        axis.set_xticks(list(positions), labels, fontsize=7, rotation=90)
         axis.set_xlim(-0.6, max(counts) - 0.4)  # every family's bars at one width
         axis.set_ylim(0, 1.2 * max(float(values.max()), float(pd.Series(goals).max(skipna=True) or 0)))
         axis.set_title(family, fontsize=9)
@@ -234,7 +243,9 @@ def trend_points(store: pd.DataFrame) -> pd.DataFrame:
 
 def trends(points: pd.DataFrame, directory: Path) -> list[Path]:
     """Each tracked metric over the runs that changed it (trend_points)."""
-    figure, axes = subplots(1, len(TREND_METRICS), figsize=(5 * len(TREND_METRICS), 3.8))
+    from matplotlib import dates as mdates
+
+    figure, axes = subplots(1, len(TREND_METRICS), figsize=(min(4.6 * len(TREND_METRICS), MAX_WIDTH), 3.8))
     for axis, (native, title) in zip(axes, TREND_METRICS, strict=True):
         rows = points[points["native_name"] == native]
         for (design, target), group in rows.groupby(["design", "target"]):  # one line per build
@@ -246,9 +257,15 @@ def trends(points: pd.DataFrame, directory: Path) -> list[Path]:
                              edgecolors="red", s=80, zorder=3)
         axis.set_title(title, fontsize=9)
         axis.set_ylabel(native)
-        axis.tick_params(axis="x", labelrotation=30, labelsize=6)
+        # whole days, at most four, level; the first kept clear of the y axis' labels
+        axis.xaxis.set_major_locator(mdates.AutoDateLocator(minticks=2, maxticks={
+            mdates.YEARLY: 4, mdates.MONTHLY: 4, mdates.DAILY: 4, mdates.HOURLY: 0, mdates.MINUTELY: 0,
+            mdates.SECONDLY: 0, mdates.MICROSECONDLY: 0}))
+        axis.xaxis.set_major_formatter(mdates.DateFormatter("%Y-%m-%d"))
+        axis.tick_params(axis="x", labelsize=7)
+        axis.margins(x=0.12)
         if not rows.empty:  # under the axis: a line per build, each named
-            axis.legend(fontsize=6, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.3), frameon=False)
+            axis.legend(fontsize=7, ncol=2, loc="upper center", bbox_to_anchor=(0.5, -0.3), frameon=False)
     figure.suptitle("Trends over the recorded runs that changed them (a red ring: a run from a dirty tree)")
     figure.tight_layout()
     return save_figure(figure, directory, "trends")

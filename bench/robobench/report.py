@@ -27,9 +27,10 @@ PLOT_TITLES = {"fig9_resources": "Resource use per app (Fig. 9 style)", "fmax": 
                "trends": "Trends over the recorded runs"}
 
 
-def _gate_html(results: pd.DataFrame, baseline: Path, builds: pd.DataFrame | None) -> str:
+def _gate_html(results: pd.DataFrame, baseline: Path, builds: pd.DataFrame | None) -> tuple[str, str]:
+    """The gate's verdict (a line, and why it compared nothing where it did not), and the table of what changed."""
     if not (baseline / regress.BASELINE_NAME).is_file():
-        return "<p>No baseline committed yet.</p>"
+        return "<p>No baseline committed yet.</p>", ""
     name = current().relative(baseline / regress.BASELINE_NAME)
     verdict = regress.evaluate(results, baseline, this_run(builds), name)
     counts = ", ".join(f"{n} {s}" for s, n in verdict.changes["status"].value_counts().items())
@@ -39,7 +40,7 @@ def _gate_html(results: pd.DataFrame, baseline: Path, builds: pd.DataFrame | Non
     reason = regress.nothing_compared(verdict.changes)
     note = f"<p>{html.escape(reason)}</p>\n" if reason else ""
     return (f"<p><strong>{'FAIL' if verdict.failed else 'PASS'}</strong> against "
-            f"{html.escape(verdict.name)}: {html.escape(counts)}</p>\n{note}{table}")
+            f"{html.escape(verdict.name)}: {html.escape(counts)}</p>\n{note}", table)
 
 
 def write_report(results: pd.DataFrame, tables: list[str], plots: list[Path], baseline: Path, path: Path,
@@ -58,10 +59,11 @@ def write_report(results: pd.DataFrame, tables: list[str], plots: list[Path], ba
     every_goal = goal_table(results) if goals else pd.DataFrame(columns=["verdict"])
     missed = every_goal[every_goal["verdict"].astype(str) != "met"]
     counts = f"{len(every_goal) - len(missed)} of {len(every_goal)} goals met, {len(missed)} missed" + \
-        (" (listed here; every goal is at the end of the page)" if len(missed) else "")
+        (" (listed below; every goal is at the end of the page)" if len(missed) else "")
+    gate, changes = _gate_html(results, baseline, builds)
     page = TEMPLATES.get_template("report.html.j2").render(
         name="fpga-robotics" if goals else current().root.name, paper=goals,
-        provenance=provenance_line(results), summary=build_summary(builds), gate=_gate_html(results, baseline, builds),
+        provenance=provenance_line(results), summary=build_summary(builds), gate=gate, changes=changes,
         goal_counts=counts, missed_goals=_html_table(missed, marked="verdict") if len(missed) else "",
         goals=_html_table(every_goal, marked="verdict"), tables=tables, plots=svgs, loop_plots=loop_svgs,
         loop_animations=loop_gifs)

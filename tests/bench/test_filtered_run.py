@@ -15,7 +15,8 @@ from robobench.cli import main
 DESIGN = "pwm"
 RUN_SUMMARY = ("The last run: ", "Tools: ", "Rows from ")  # results.md's lines about the run itself
 LAST_RUN = "<h2>The last run</h2>"
-PAGE_DETAIL = "<h2>Quality goals</h2>"  # the report page after its provenance and gate
+# The report page but for its provenance, the gate and what changed, and the last run's summary: this run's own.
+PAGE_DETAIL = (("<h2>Quality goals</h2>", "<h2>What changed</h2>"), ("<h2>Goals missed</h2>", None))
 
 
 def without(lines: list[str], prefix: str) -> list[str]:
@@ -40,8 +41,8 @@ def test_a_filtered_run_of_a_leaf_core_changes_only_its_own_rows(tmp_path: Path,
         return [line for line in lines if not line.startswith((*RUN_SUMMARY, f"| {DESIGN} |"))]
     assert kept(new) == kept(old), "results.md: the run summary and pwm's rows alone change"
     old_page, new_page = before["report.html"].decode(), after["report.html"].decode()
-    def detail(page: str) -> str:  # from the goals to the last run's summary, which alone tells this run
-        return page[page.index(PAGE_DETAIL):page.index(LAST_RUN)]
+    def detail(page: str) -> str:  # the goal counts, and from the goals missed to the last run's summary
+        return "".join(page[page.index(start):page.index(end or LAST_RUN)] for start, end in PAGE_DETAIL)
     assert detail(new_page) == detail(old_page), "the page's goals, tables and plots are as they were"
     for name in ("store.csv", "store_reuses.csv"):
         assert after[name].startswith(before[name]), f"{name}: appended to, never rewritten"

@@ -92,6 +92,77 @@ def test_headless_chromium_renders_it(reports: Path, tmp_path: Path) -> None:
     assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and shot.stat().st_size > 20_000
 
 
+# Run in the page once it has laid out at 1400 px: where the verdict, the goal counts and the first table stand in
+# document order, every element reaching past the viewport, and every text of the pipeline's plots (the "Plots"
+# section; matplotlib keeps them as SVG text) drawn under 9 px high.
+MEASURE = """<script>
+window.addEventListener("load", function () {
+  var width = document.documentElement.clientWidth, all = Array.from(document.querySelectorAll("body *"));
+  var first = function (test) { return all.findIndex(test); };
+  var plots = all.filter(function (e) { return e.tagName === "H2" && e.textContent === "Plots"; })[0];
+  var out = {
+    width: width,
+    verdict: first(function (e) { return e.tagName === "STRONG" && /^(PASS|FAIL)$/.test(e.textContent); }),
+    counts: first(function (e) { return e.tagName === "P" && / goals met, /.test(e.textContent); }),
+    table: first(function (e) { return e.tagName === "TABLE"; }),
+    wide: all.filter(function (e) { return e.getBoundingClientRect().right > width + 0.5; })
+             .map(function (e) { return e.tagName + "#" + (e.id || e.className || ""); }),
+    texts: 0, small: []
+  };
+  for (var e = plots.nextElementSibling; e && e.tagName !== "H2"; e = e.nextElementSibling) {
+    e.querySelectorAll("svg text").forEach(function (t) {
+      var h = t.getBoundingClientRect().height;
+      out.texts += 1;
+      if (h < 9) out.small.push(h.toFixed(1) + " px: " + t.textContent.slice(0, 30));
+    });
+  }
+  var pre = document.createElement("pre"); pre.id = "measured"; pre.textContent = JSON.stringify(out);
+  document.body.appendChild(pre);
+});
+</script>"""
+
+
+def measured_page(page: Path, tmp_path: Path) -> dict:
+    import json
+
+    browser = next((shutil.which(name) for name in CHROMIUM if shutil.which(name)), None)
+    if browser is None:
+        pytest.skip("skipped: chromium not found (apt-get install chromium)")
+    probe = tmp_path / "measured.html"
+    probe.write_text(page.read_text().replace("</body>", MEASURE + "</body>"))
+    dom = subprocess.run([browser, "--headless", "--no-sandbox", "--disable-gpu", "--window-size=1400,1000",
+                          "--virtual-time-budget=10000", "--dump-dom", probe.as_uri()],
+                         capture_output=True, text=True, timeout=120).stdout
+    found = re.search(r'<pre id="measured">(.*?)</pre>', dom, re.S)
+    assert found, dom[-500:]
+    return json.loads(found.group(1).replace("&amp;", "&").replace("&lt;", "<").replace("&gt;", ">"))
+
+
+def test_the_page_reads_at_1400_px(reports: Path, tmp_path: Path) -> None:
+    """In headless Chromium at 1400 px: the gate's verdict and the goal counts come before any table, nothing is
+    wider than the window, and no text of a plot is under 9 px high."""
+    seen = measured_page(reports / "report.html", tmp_path)
+    assert 0 <= seen["verdict"] < seen["table"] and 0 <= seen["counts"] < seen["table"], seen
+    assert seen["wide"] == []
+    assert seen["texts"] > 300 and seen["small"] == []
+
+
+def test_the_measure_can_fail(reports: Path, tmp_path: Path) -> None:
+    """The same measure on a page whose first table comes before the verdict, with a plot too wide and its text
+    too small, says all three."""
+    page = (reports / "report.html").read_text()
+    table = '<table><tr><td>x</td></tr></table>'
+    tiny = '<figure><svg width="300" height="20"><text x="0" y="10" style="font-size:5px">tiny</text></svg></figure>'
+    wide = '<div id="too-wide" style="width: 3000px">x</div>'
+    wrong = page.replace("<h2>Regression gate</h2>", table + "<h2>Regression gate</h2>", 1) \
+                .replace("<h2>Plots</h2>", "<h2>Plots</h2>" + tiny + wide, 1)
+    (tmp_path / "wrong.html").write_text(wrong)
+    seen = measured_page(tmp_path / "wrong.html", tmp_path)
+    assert seen["table"] < seen["verdict"], seen
+    assert "DIV#too-wide" in seen["wide"], seen["wide"]
+    assert [text for text in seen["small"] if text.endswith(": tiny")], seen["small"]
+
+
 def test_fig9_compares_any_two_toolchains(reports: Path, tmp_path: Path) -> None:
     from robobench.plots import fig9_series
 
