@@ -31,6 +31,7 @@ import re
 import shutil
 import struct
 import subprocess
+import sys
 from collections.abc import Callable, Mapping, Sequence
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field, replace
@@ -235,6 +236,9 @@ def build(spec: ModelSpec) -> Path:
     with holding(directory, "model build"):
         if executable.is_file():  # another process built it while this one waited
             return executable
+        # the first run of an app's loop is otherwise silent for as long as this takes
+        print(f"robobench sim: building the {spec.app} model (Verilator, then g++"
+              f"{', profiled' if spec.profiled else ''}): about a minute the first time", file=sys.stderr, flush=True)
         objects = directory / "obj"
         shutil.rmtree(objects, ignore_errors=True)
         if spec.profiled:
