@@ -390,19 +390,29 @@ def parser() -> argparse.ArgumentParser:
     run.set_defaults(func=command_run)
 
     planning = commands.add_parser("plan", help="the nightly's matrix jobs, as GITHUB_OUTPUT lines open=JSON and "
-                                                "vendor=JSON (jobs take whole cores past --limit builds)")
+                                                "vendor=JSON (jobs take whole cores past --limit builds)",
+                                   description="Print the nightly workflow's two build matrices (open flows, vendor "
+                                               "tools) from the project's matrix, as GITHUB_OUTPUT lines. Reads the "
+                                               ".core files only; writes nothing.")
     planning.add_argument("--limit", type=POSITIVE_INT,
                           help="jobs per matrix at most (default: GitHub Actions' limit, plan.MATRIX_LIMIT)")
     planning.add_argument("--vendor-runners", default=os.environ.get("VENDOR_RUNNERS", ""),
                           help="the self-hosted runners' labels, e.g. \"vivado quartus\" (default: $VENDOR_RUNNERS)")
     planning.set_defaults(func=command_plan)
 
-    parse = commands.add_parser("parse", parents=[reading], help="read tool reports into records")
+    parse = commands.add_parser("parse", parents=[reading], help="read tool reports into records",
+                                description="Read reports (files, or the reports under directories) of any supported "
+                                            "tool and print their records as a table, or JSON lines with --json. "
+                                            "Needs no project; writes nothing.")
     parse.add_argument("--json", action="store_true", help="one JSON object per record and line")
     parse.set_defaults(func=command_parse)
 
     importing = commands.add_parser("import", parents=[reading, reports, store, libraries],
-                                    help="add reports from another machine to the results store")
+                                    help="add reports from another machine to the results store",
+                                    description="Read a vendor tool's reports from another machine, check their top "
+                                                "module, part and tool against the design's target, and append "
+                                                "them to the store (the tables then show them beside the open "
+                                                "flow's numbers).")
     importing.add_argument("--design", required=True, help="the design the reports are of, e.g. follower_1cam")
     importing.add_argument("--toolchain", help="diamond, vivado, quartus, ... (default: the reports' own tool)")
     importing.add_argument("--target", help="the target, e.g. nexys4ddr (default: the design's one target of "
@@ -413,11 +423,17 @@ def parser() -> argparse.ArgumentParser:
     importing.set_defaults(func=command_import)
 
     goals = commands.add_parser("goals", parents=[results, reports],
-                                help="the apps' quality goals, measured, beside the published numbers (goals.md)")
+                                help="the apps' quality goals, measured, beside the published numbers (goals.md)",
+                                description="Measure the apps' quality goals on the results table and write goals.md "
+                                            "in the reports directory (a project that holds the paper's published "
+                                            "tables only).")
     goals.set_defaults(func=command_goals)
 
     gate = commands.add_parser("regress", parents=[results, reports],
-                               help="compare a run with the committed baseline; exit 1 on a regression")
+                               help="compare a run with the committed baseline; exit 1 on a regression",
+                               description="Compare the last run's builds in the results table with the baseline, "
+                                           "per metric and rule; print every change; exit 1 on a regression or a "
+                                           "lost metric. --update-baseline accepts the run instead.")
     gate.add_argument("--baseline", type=DIRECTORY, metavar="DIR",
                       help="directory with results.csv and, optionally, rules.toml (default: baseline/ of the reports "
                            "directory; of a --reports DIR that has none, the project's reports/baseline/, read only)")
@@ -429,17 +445,26 @@ def parser() -> argparse.ArgumentParser:
     gate.set_defaults(func=command_regress)
 
     merge = commands.add_parser("merge", parents=[reports, store, columns],
-                                help="join results tables of separate runs into the results table")
+                                help="join results tables of separate runs into the results table",
+                                description="Join the results tables of separate runs (the nightly's matrix jobs) "
+                                            "into the reports directory's as one run, append them to the store and "
+                                            "publish the tables, plots and page.")
     merge.add_argument("tables", nargs="+", type=FILE, metavar="RESULTS_CSV")
     merge.set_defaults(func=command_merge)
 
     tables = commands.add_parser("tables", parents=[reports, store, results, columns],
                                  help="the paper's Tables 1 to 5 beside the published numbers, under tables/ of the "
-                                      "reports directory (Markdown, HTML, LaTeX, CSV)")
+                                      "reports directory (Markdown, HTML, LaTeX, CSV)",
+                                 description="Render the tables from the store's latest run or import of each build "
+                                             "under tables/ of the reports directory: the paper's Tables 1 to 4 (in "
+                                             "the project that holds them) and Table 5.")
     tables.set_defaults(func=command_tables)
 
     report = commands.add_parser("report", parents=[results, store, reports, columns],
-                                 help="the plots and the one-page HTML report of a run, in the reports directory")
+                                 help="the plots and the one-page HTML report of a run, in the reports directory",
+                                 description="Publish the results table again: the goals, tables, plots and the "
+                                             "one-page report.html in the reports directory (--screenshot renders "
+                                             "it with headless Chromium).")
     report.add_argument("--screenshot", type=FILE, metavar="PNG", help="render the page with headless Chromium")
     report.add_argument("--compare", nargs=2, metavar="TOOLCHAIN",
                         help="the two toolchains of the Fig. 9 plot (yosys+nextpnr, diamond, vivado, quartus; "

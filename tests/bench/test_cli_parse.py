@@ -210,3 +210,18 @@ def test_a_build_directory_of_the_design_imports_without_force(led_demo_build, t
                      "--store", str(tmp_path / "store.csv"))
     assert said.returncode == 0 and "(yosys+nextpnr, target ulx3s)" in said.stdout, said.stderr
     assert "force" not in said.stderr
+
+
+def test_every_subcommand_says_what_it_does_and_its_defaults() -> None:
+    """Each subcommand has a description, and each option with a default value names it in its help."""
+    import argparse
+
+    from robobench.cli import parser
+
+    subcommands = next(a for a in parser()._actions if isinstance(a, argparse._SubParsersAction)).choices
+    assert [name for name, command in subcommands.items() if not command.description] == []
+    unstated = [(name, action.option_strings[0]) for name, command in subcommands.items()
+                for action in command._actions
+                if action.option_strings and action.default not in (None, False, [], (), argparse.SUPPRESS)
+                and "default" not in (action.help or "")]
+    assert unstated == []
