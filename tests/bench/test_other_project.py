@@ -11,6 +11,8 @@ import subprocess
 import sys
 from pathlib import Path
 
+from robobench.cli import main
+
 CONF = """[library.cores]
 location = cores
 sync-type = local
@@ -69,7 +71,7 @@ def rows(path: Path) -> list[dict[str, str]]:
         return list(csv.DictReader(handle))
 
 
-def test_robobench_builds_publishes_and_gates_another_fusesoc_project(tmp_path: Path) -> None:
+def test_robobench_builds_publishes_and_gates_another_fusesoc_project(tmp_path: Path, capsys) -> None:
     project = tmp_path / "acme"
     write_library(project, width=24)
     ran = robobench(project / "cores" / "blink", "run")  # from a subdirectory, as fusesoc and git are
@@ -99,14 +101,20 @@ def test_robobench_builds_publishes_and_gates_another_fusesoc_project(tmp_path: 
     assert "<h1>acme: run report</h1>" in page and "Quality goals" not in page and "Cañas" not in page
     assert not (project / "cores" / "README.md").exists(), "a cores table only where the project keeps one"
 
-    accepted = robobench(project, "regress", "--update-baseline")
-    assert accepted.returncode == 0, accepted.stderr
+    # the rest in this process, through --project (the command line restores the project it found before)
+    assert main(["--project", str(project), "tables"]) == 0  # from the store: Table 5 alone again
+    assert "wrote 4 files" in capsys.readouterr().out
+    assert main(["--project", str(project), "goals"]) == 2
+    assert "holds no published tables (reports/paper/resource_tables.csv)" in capsys.readouterr().err
+
+    assert main(["--project", str(project), "regress", "--update-baseline"]) == 0
     assert sorted(p.name for p in (reports / "baseline").iterdir()) == ["results.csv"], "robobench's own rules"
-    gate = robobench(project, "regress")
-    assert gate.returncode == 0 and "## Regression gate: PASS" in gate.stdout, gate.stdout + gate.stderr
+    capsys.readouterr()
+    assert main(["--project", str(project), "regress"]) == 0
+    assert "## Regression gate: PASS" in capsys.readouterr().out
 
     write_library(project, width=32)  # a wider counter: more logic, which the gate must catch
-    robobench(project, "run")
-    gate = robobench(project, "regress")
-    assert gate.returncode == 1 and "## Regression gate: FAIL" in gate.stdout, gate.stdout + gate.stderr
-    assert "| regression | blink | icestick |" in gate.stdout
+    main(["--project", str(project), "run"])
+    capsys.readouterr()
+    assert main(["--project", str(project), "regress"]) == 1
+    assert "| regression | blink | icestick |" in capsys.readouterr().out
