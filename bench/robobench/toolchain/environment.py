@@ -66,15 +66,17 @@ def _build_tree() -> Path | None:
         return None
 
 
-# The wheels' tools a FuseSoC generator calls by their own names, not through EDALIZE_LAUNCHER (fusesoc-generators'
-# ice40pll runs `icepll`, ecp5pll `ecppll`): a directory of links to the yowasp-* commands, after everything else.
-UNPREFIXED = ("icepll", "ecppll", "icebram", "ecpbram", "icepack", "ecppack", "icemulti", "ecpmulti")
+# The PyPI wheels' tools besides nextpnr (flows.OPEN_NEXTPNR), each a yowasp-<name> command: the launcher runs them
+# for edalize, and a FuseSoC generator calls them by their own names (fusesoc-generators' ice40pll runs `icepll`,
+# ecp5pll `ecppll`), so build/.yowasp/ links each name to its command.
+WHEEL_TOOLS = ("ecppack", "ecpbram", "ecppll", "ecpunpack", "ecpmulti", "icepack", "icebram", "icepll", "iceunpack",
+               "icemulti", "prjoxide", "gmpack", "gmunpack")
 
 
 def _unprefixed(venv_bin: Path, build: Path) -> Path | None:
     """build/.yowasp/, its links made once (a link another run made first is as good)."""
     directory = build / ".yowasp"
-    wanted = [(directory / name, venv_bin / f"yowasp-{name}") for name in UNPREFIXED
+    wanted = [(directory / name, venv_bin / f"yowasp-{name}") for name in WHEEL_TOOLS
               if (venv_bin / f"yowasp-{name}").is_file()]
     if not wanted:
         return None

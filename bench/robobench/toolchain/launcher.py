@@ -31,15 +31,11 @@ from pathlib import Path
 import yaml
 
 from robobench.errors import RobobenchError
+from robobench.flows import OPEN_NEXTPNR
 from robobench.toolchain import nexus_netlist, yosys
-from robobench.toolchain.environment import find_program
+from robobench.toolchain.environment import WHEEL_TOOLS, find_program
 
-YOWASP_TOOLS = frozenset({
-    "nextpnr-ecp5", "nextpnr-ice40", "nextpnr-nexus", "nextpnr-himbaechel-gowin", "nextpnr-himbaechel-gatemate",
-    "ecppack", "ecpbram", "ecppll", "ecpunpack", "ecpmulti",
-    "icepack", "icebram", "icepll", "iceunpack", "icemulti",
-    "prjoxide", "gmpack", "gmunpack",
-})
+YOWASP_TOOLS = frozenset({*OPEN_NEXTPNR, *WHEEL_TOOLS})
 # edalize calls every himbaechel micro-architecture nextpnr-himbaechel; the wheel is chosen by the part's prefix.
 HIMBAECHEL_UARCHES = {"GW": "gowin", "CCGM": "gatemate"}
 NEXTPNR_REPORT = "nextpnr_report.json"
