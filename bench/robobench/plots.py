@@ -279,18 +279,18 @@ def _unless_drawn(directory: Path, name: str, data: str, options: str,
 
 
 def write_plots(results: pd.DataFrame, store: pd.DataFrame, directory: Path,
-                compare: tuple[str, ...] = DEFAULT_COMPARE, own: bool = True) -> list[Path]:
-    """Every plot of the project's results; ``own``: the project declares the paper's designs (Fig. 9's
+                compare: tuple[str, ...] = DEFAULT_COMPARE, paper: bool = True) -> list[Path]:
+    """Every plot of the project's results; ``paper``: the project declares the paper's designs (Fig. 9's
     comparison with the published tables is drawn only then, and Table 5 and Fmax are of its apps)."""
     # These three draw no run's date, commit or host: a rerun that measured the same draws nothing new.
     drawn = to_csv(results.drop(columns=["run_date", "git_commit", "host"], errors="ignore"))
     points = trend_points(store)
-    layout = family_table.OWN if own else family_table.derived(results)  # the designs with numbers to draw
-    paper = [*_unless_drawn(directory, "fig9_resources", drawn, " ".join(compare),
-                            lambda: fig9(results, directory, compare))] if own else []
-    return [*paper,
-            *_unless_drawn(directory, "families", drawn, "" if own else "derived",
+    layout = family_table.OWN if paper else family_table.derived(results)  # the designs with numbers to draw
+    with_paper = [*_unless_drawn(directory, "fig9_resources", drawn, " ".join(compare),
+                                 lambda: fig9(results, directory, compare))] if paper else []
+    return [*with_paper,
+            *_unless_drawn(directory, "families", drawn, "" if paper else "derived",
                            lambda: families(results, directory, layout)),
-            *_unless_drawn(directory, "fmax", drawn, "" if own else "every design",
-                           lambda: fmax(results, directory, None if not own else (*APPS, "self_balancing"))),
+            *_unless_drawn(directory, "fmax", drawn, "" if paper else "every design",
+                           lambda: fmax(results, directory) if paper else fmax(results, directory, designs=None)),
             *_unless_drawn(directory, "trends", to_csv(points), "", lambda: trends(points, directory))]

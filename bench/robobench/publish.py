@@ -34,33 +34,33 @@ def publish(results: pd.DataFrame, project: Project, store: pd.DataFrame, builds
     the latest run or import of each build from ``store`` (so imported vendor reports appear), or ``results``
     without a store."""
     check_compare(compare)  # before anything is written: a bad --compare leaves every output as it was
-    reports, own = project.reports, project.declares_paper
+    reports, paper = project.reports, project.declares_paper
     written = list(write_results(results, reports, builds))
-    if own:  # the goals are the paper's designs'
+    if paper:  # the goals are the paper's designs'
         written.append(write_goals(results, reports)[0])
     if not project.separate and (project.root / CORES_TABLE).is_file():  # a project that keeps one
         write_atomically(project.root / CORES_TABLE, cores_table.render(results))
         written.append(project.root / CORES_TABLE)
     latest = latest_runs(store) if not store.empty else results
-    tables = write_every_table(latest, reports / "tables", builds, columns, own)
+    tables = write_every_table(latest, reports / "tables", builds, columns, paper)
     written += tables
-    plots = write_plots(latest, store if not store.empty else results, reports / "plots", compare, own)
+    plots = write_plots(latest, store if not store.empty else results, reports / "plots", compare, paper)
     written += plots
     html_tables = [fileio.read_text(path) for path in tables if path.suffix == ".html"]
     written.append(write_report(results, html_tables, [p for p in plots if p.suffix == ".svg"], project.baseline,
-                                reports / REPORT_NAME, builds, reports / "sim", goals=own))
+                                reports / REPORT_NAME, builds, reports / "sim", paper=paper))
     return written
 
 
 def write_every_table(results: pd.DataFrame, directory: Path, builds: pd.DataFrame | None = None,
-                      columns: Mapping | None = None, own: bool = True) -> list[Path]:
-    """The paper's Tables 1 to 4 (``own``: in the project that declares the paper's designs) and Table 5, each
+                      columns: Mapping | None = None, paper: bool = True) -> list[Path]:
+    """The paper's Tables 1 to 4 (``paper``: in the project that declares the paper's designs) and Table 5, each
     family's column of open builds; rendered again only when what they show changed (digest.unless_written). No
     table prints a run's date, commit or host, so a rerun that measured the same renders nothing."""
     shown = [to_csv(results.drop(columns=list(RUN), errors="ignore")),
              "" if builds is None else builds.drop(columns=["run_date", "git_commit"], errors="ignore").to_csv(),
              repr(columns), libraries_digest(), str(directory.resolve())]
-    if not own:
+    if not paper:
         layout = derived(results, builds)
         return unless_written([*shown, "derived"], lambda: write_family_table(results, directory, builds, layout))
     return unless_written(shown, lambda: [*write_tables(results, directory, builds, columns),

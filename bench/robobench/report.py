@@ -44,11 +44,11 @@ def _gate_html(results: pd.DataFrame, baseline: Path, builds: pd.DataFrame | Non
 
 
 def write_report(results: pd.DataFrame, tables: list[str], plots: list[Path], baseline: Path, path: Path,
-                 builds: pd.DataFrame | None = None, closed_loop: Path | None = None, goals: bool = True) -> Path:
+                 builds: pd.DataFrame | None = None, closed_loop: Path | None = None, paper: bool = True) -> Path:
     """The page, in the order a reader asks: the gate's verdict and what changed, the goals as counts with the
     misses listed, the paper's tables (as rendered to HTML), the plots (SVG files), what ``closed_loop`` holds of
     `robobench sim` (its plots inline, its animations as data URIs); then the detail: every goal, the last run.
-    ``goals``: the project declares the paper's designs (this library); another project's page has its own name,
+    ``paper``: the project declares the paper's designs (this library); another project's page has its own name,
     its tables and plots, no paper and no goals."""
     svgs = [(PLOT_TITLES.get(p.stem, p.stem), _inline_svg(p)) for p in sorted(plots)]
     loop_svgs, loop_gifs = [], []
@@ -56,13 +56,13 @@ def write_report(results: pd.DataFrame, tables: list[str], plots: list[Path], ba
         loop_svgs = [(p.stem.replace("_", " "), _inline_svg(p)) for p in sorted(closed_loop.glob("*.svg"))]
         loop_gifs = [(p.stem.replace("_", " "), base64.b64encode(p.read_bytes()).decode("ascii"))
                      for p in sorted(closed_loop.glob("*.gif"))]
-    every_goal = goal_table(results) if goals else pd.DataFrame(columns=["verdict"])
+    every_goal = goal_table(results) if paper else pd.DataFrame(columns=["verdict"])
     missed = every_goal[every_goal["verdict"].astype(str) != "met"]
     counts = f"{len(every_goal) - len(missed)} of {len(every_goal)} goals met, {len(missed)} missed" + \
         (" (listed below; every goal is at the end of the page)" if len(missed) else "")
     gate, changes = _gate_html(results, baseline, builds)
     page = TEMPLATES.get_template("report.html.j2").render(
-        name="fpga-robotics" if goals else current().root.name, paper=goals,
+        name="fpga-robotics" if paper else current().root.name, paper=paper,
         provenance=provenance_line(results), summary=build_summary(builds), gate=gate, changes=changes,
         goal_counts=counts, missed_goals=_html_table(missed, marked="verdict") if len(missed) else "",
         goals=_html_table(every_goal, marked="verdict"), tables=tables, plots=svgs, loop_plots=loop_svgs,
@@ -91,13 +91,18 @@ def _inline_svg(path: Path) -> str:
     return text[text.index("<svg"):]  # drop the XML prolog and doctype: inline SVG in HTML needs neither
 
 
+def browser() -> str | None:
+    """The headless Chromium on PATH, under any of its names, or None."""
+    return next(filter(None, map(shutil.which, CHROMIUM)), None)
+
+
 def screenshot(page: Path, png: Path) -> str:
     """Render the page in headless Chromium; 'skipped: chromium not found' when none is installed."""
-    browser = next((shutil.which(name) for name in CHROMIUM if shutil.which(name)), None)
-    if browser is None:
+    chromium = browser()
+    if chromium is None:
         return "skipped: chromium not found (apt-get install chromium)"
     png.parent.mkdir(parents=True, exist_ok=True)
-    subprocess.run([browser, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
+    subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu", "--hide-scrollbars",
                     f"--screenshot={png}", "--window-size=1400,4000", page.resolve().as_uri()],
                    check=True, capture_output=True, timeout=120)
     return f"wrote {png}"

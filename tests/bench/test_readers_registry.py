@@ -21,34 +21,39 @@ FILES = [CORPUS / row["category"] / row["file"] for row in csv.DictReader(
 
 
 def claimants(path: Path) -> list[str]:
-    head = detect.read_text(path)[:detect.HEAD].lstrip("\ufeff")
+    head = detect.head_of(detect.read_text(path))
     return [reader.name for reader in detect.READERS if reader.claims(path.name, head)]
 
 
+CLAIMED = {path: claimants(path) for path in FILES}  # read once for the tests below
+
+
 def test_every_corpus_file_is_claimed_by_exactly_one_reader() -> None:
-    claimed = {path.relative_to(CORPUS).as_posix(): claimants(path) for path in FILES}
-    assert {name: readers for name, readers in claimed.items() if len(readers) != 1} == {}
+    assert {path.relative_to(CORPUS).as_posix(): readers for path, readers in CLAIMED.items()
+            if len(readers) != 1} == {}
 
 
 def test_a_file_is_named_as_the_reader_claiming_it_expects() -> None:
     by_name = {reader.name: reader for reader in detect.READERS}
-    misnamed = [path.name for path in FILES if not path.name.endswith(by_name[claimants(path)[0]].suffixes)]
+    misnamed = [path.name for path, readers in CLAIMED.items()
+                if not path.name.endswith(by_name[readers[0]].suffixes)]
     assert misnamed == []
 
 
 def test_every_reader_reads_a_real_report() -> None:
-    used = {name for path in FILES for name in claimants(path)}
+    used = {name for readers in CLAIMED.values() for name in readers}
     assert {reader.name for reader in detect.READERS} - used == set()
 
 
 def test_every_parser_module_is_gathered() -> None:
     """A parsers/<tool>.py with a parse_ function declares READERS and is one of detection's modules."""
     parsers = REPOSITORY / "bench" / "robobench" / "parsers"
-    readers = {path.stem for path in parsers.glob("*.py") if path.stem != "detect"  # the one that gathers them
-               and any(isinstance(node, ast.FunctionDef) and node.name.startswith("parse_")
-                      for node in ast.parse(path.read_text()).body)
+    bodies = {path.stem: ast.parse(path.read_text()).body for path in parsers.glob("*.py")
+              if path.stem != "detect"}  # the one that gathers them
+    readers = {stem for stem, body in bodies.items()
+               if any(isinstance(node, ast.FunctionDef) and node.name.startswith("parse_") for node in body)
                and any(isinstance(node, ast.Assign) and any(getattr(t, "id", "") == "READERS" for t in node.targets)
-                       for node in ast.parse(path.read_text()).body)}
+                       for node in body)}
     gathered = {module.__name__.rsplit(".", 1)[-1] for module in detect.READER_MODULES}
     assert readers == gathered
     assert {"yosys", "nextpnr", "lattice", "vivado", "quartus", "icetime"} <= gathered

@@ -16,7 +16,7 @@ import pytest
 from repository import REPOSITORY
 from robobench.cli import main
 from robobench.plots import _unless_drawn, trend_points
-from robobench.report import CHROMIUM, write_report
+from robobench.report import browser, write_report
 from robobench.results import read_builds, read_results
 from robobench.schema import RESULTS, read_table, to_csv
 
@@ -84,7 +84,7 @@ def test_the_page_shows_what_the_gate_finds(reports: Path, tmp_path: Path) -> No
 
 
 def test_headless_chromium_renders_it(reports: Path, tmp_path: Path) -> None:
-    if not any(shutil.which(name) for name in CHROMIUM):
+    if browser() is None:
         pytest.skip("skipped: chromium not found (apt-get install chromium)")
     shot = tmp_path / "report.png"
     assert main(["report", "--results", str(REPOSITORY / "reports" / "results.csv"), "--reports", str(reports),
@@ -125,12 +125,12 @@ window.addEventListener("load", function () {
 def measured_page(page: Path, tmp_path: Path) -> dict:
     import json
 
-    browser = next((shutil.which(name) for name in CHROMIUM if shutil.which(name)), None)
-    if browser is None:
+    chromium = browser()
+    if chromium is None:
         pytest.skip("skipped: chromium not found (apt-get install chromium)")
     probe = tmp_path / "measured.html"
     probe.write_text(page.read_text().replace("</body>", MEASURE + "</body>"))
-    dom = subprocess.run([browser, "--headless", "--no-sandbox", "--disable-gpu", "--window-size=1400,1000",
+    dom = subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu", "--window-size=1400,1000",
                           "--virtual-time-budget=10000", "--dump-dom", probe.as_uri()],
                          capture_output=True, text=True, timeout=120).stdout
     found = re.search(r'<pre id="measured">(.*?)</pre>', dom, re.S)

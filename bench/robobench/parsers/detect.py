@@ -40,8 +40,13 @@ def read_text(path: Path) -> str:
     return path.read_bytes().decode("utf-8", errors="replace")
 
 
+def head_of(text: str) -> str:
+    """What the readers' claims look at: the text's first HEAD characters, without a byte-order mark."""
+    return text[:HEAD].lstrip("\ufeff")
+
+
 def reader_for(name: str, text: str) -> Reader | None:
-    head = text[:HEAD].lstrip("\ufeff")
+    head = head_of(text)
     return next((reader for reader in READERS if reader.claims(name, head)), None)
 
 
@@ -62,7 +67,7 @@ def parse_text(text: str, path: str) -> list[Record]:
 
 def _parsed(text: str, path: str) -> tuple[list[Record], str | None]:
     """The records of a report's text and the top-level module it names (None where it names none)."""
-    head = text[:HEAD].lstrip("\ufeff")
+    head = head_of(text)
     known = next((what for test, what in NOT_REPORTS if test(head)), None)
     if known:  # before the readers: such a log quotes a tool's output, which a reader would claim
         raise UnknownReport(path, 1, "a tool's report", known)

@@ -264,7 +264,7 @@ def parse_par_report(text: str, path: str) -> list[Record]:
         raise ParseError(path, start + 2, "utilization lines", "none")
     # A block the design leaves unused is not in the summary; the Clock Report still counts the PLLs.
     if not any(r.resource == "pll" for r in records):
-        plls = next((PAR_CLOCK_PLL.match(line) for line in lines[start:] if PAR_CLOCK_PLL.match(line)), None)
+        plls = next(filter(None, map(PAR_CLOCK_PLL.match, lines[start:])), None)
         if plls:
             records.append(maker.count("PLL", float(plls.group("used")), float(plls.group("available"))))
         elif not lines[-1].rstrip().endswith("All rights reserved."):  # a .par closes with the copyright lines
